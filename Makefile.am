@@ -25,12 +25,14 @@ libexshade_a_SOURCES = \
 	src/smooth.h src/smooth.c src/gauss.h src/gauss.c src/smooth_exact.c \
 	src/smooth_pyramid.h src/smooth_pyramid.c src/smooth_recursive.c \
 	src/tiles.h src/tiles.c src/render.h src/render.c \
-	src/output.h src/output.c
+	src/output.h src/output.c src/exr.h src/exr.c \
+	src/colormap.h src/colormap.c src/colormap2d.h src/colormap2d.c \
+	src/compose.h src/compose.c
 
 # The command line front end.
 bin_PROGRAMS = exshade
 exshade_SOURCES = src/main.c src/opt.h src/opt.c src/msg.h src/msg.c \
-	src/explain.h src/explain.c
+	src/explain.h src/explain.c src/colours.h src/colours.c
 exshade_LDADD = $(CORE_LIBS)
 
 dist_man_MANS = man/exshade.1
@@ -70,14 +72,19 @@ FUZZ_CORE = src/error.c src/mem.c src/normals.c src/plan.c src/shade.c \
 	src/shade_exaggerated.c src/smooth.c src/gauss.c src/smooth_exact.c \
 	src/smooth_pyramid.c src/smooth_recursive.c src/tiles.c src/render.c
 fuzz:
-	mkdir -p tests/fuzz/bin tests/fuzz/run/options tests/fuzz/run/render
+	mkdir -p tests/fuzz/bin tests/fuzz/run/options tests/fuzz/run/render \
+		tests/fuzz/run/colormap
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_options \
 		$(srcdir)/tests/fuzz/fuzz_options.c $(srcdir)/src/opt.c $(srcdir)/src/msg.c \
 		$(addprefix $(srcdir)/,$(FUZZ_CORE)) $(GDAL_LIBS) -lm
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_render \
 		$(srcdir)/tests/fuzz/fuzz_render.c $(addprefix $(srcdir)/,$(FUZZ_CORE)) \
 		$(GDAL_LIBS) -lm
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_colormap \
+		$(srcdir)/tests/fuzz/fuzz_colormap.c $(srcdir)/src/colormap.c \
+		$(srcdir)/src/error.c -lm
 	cp $(srcdir)/tests/fuzz/corpus/options/* tests/fuzz/run/options/
+	cp $(srcdir)/tests/fuzz/corpus/colormap/* tests/fuzz/run/colormap/
 	for i in 0 1 2 3 4 5 6 7; do \
 		awk -v s=$$i 'BEGIN { srand(s); for (k = 0; k < 16 + 4 * 64; k++) printf "%c", int(rand() * 256) }' \
 			> tests/fuzz/run/render/seed$$i; done
@@ -85,5 +92,8 @@ fuzz:
 		-close_fd_mask=3 tests/fuzz/run/options
 	tests/fuzz/bin/fuzz_render -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
 		tests/fuzz/run/render
+	tests/fuzz/bin/fuzz_colormap -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+		tests/fuzz/run/colormap
 .PHONY: fuzz
-EXTRA_DIST += tests/fuzz/fuzz_options.c tests/fuzz/fuzz_render.c tests/fuzz/corpus
+EXTRA_DIST += tests/fuzz/fuzz_options.c tests/fuzz/fuzz_render.c \
+	tests/fuzz/fuzz_colormap.c tests/fuzz/corpus

@@ -171,6 +171,31 @@ int dem_may_have_holes(struct dem *d, bool *holes)
 	return rc;
 }
 
+int dem_range(struct dem *d, double *lo, double *hi)
+{
+	int rows = 256;
+	float *z = malloc(sizeof(float) * (size_t)d->width * rows);
+	if (!z) {
+		error_set("out of memory");
+		return -1;
+	}
+	float mn = INFINITY, mx = -INFINITY;
+	int rc = 0;
+	for (int y = 0; y < d->height && rc == 0; y += rows) {
+		int n = y + rows <= d->height ? rows : d->height - y;
+		rc = dem_read(d, 0, y, d->width, n, z, (size_t)d->width);
+		for (size_t i = 0; rc == 0 && i < (size_t)d->width * n; i++)
+			if (!isnan(z[i])) {
+				mn = z[i] < mn ? z[i] : mn;
+				mx = z[i] > mx ? z[i] : mx;
+			}
+	}
+	free(z);
+	*lo = mn <= mx ? mn : 0;
+	*hi = mn <= mx ? mx : 0;
+	return rc;
+}
+
 const char *dem_crs_name(const struct dem *d, char *buf, size_t size)
 {
 	if (!d->srs) {

@@ -34,6 +34,10 @@ int dem_read(struct dem *d, int x0, int y0, int w, int h, float *z,
  * floating-point band that holds a NaN or an infinity (read once to see). */
 int dem_may_have_holes(struct dem *d, bool *holes);
 
+/* The smallest and largest height of the whole band (0, 0 when it has
+ * none), reading it once. */
+int dem_range(struct dem *d, double *lo, double *hi);
+
 /* Short human description of the CRS ("EPSG:4326 WGS 84", "none"). */
 const char *dem_crs_name(const struct dem *d, char *buf, size_t size);
 

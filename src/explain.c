@@ -39,7 +39,8 @@ static const char *spacing_how(const struct spacing *sp, char *buf, size_t n)
 
 void explain_print(const struct options *o, const struct dem *d,
                    const struct spacing *sp, const struct render_job *job,
-                   bool scales_from_size)
+                   bool scales_from_size, const struct compose *k,
+                   const struct output_band *bands, int nbands)
 {
 	char buf[512];
 	double lo, hi;
@@ -58,6 +59,11 @@ void explain_print(const struct options *o, const struct dem *d,
 	printf("method     %s: %s\n", job->method->name, job->method->summary);
 	printf("light      azimuth %g, altitude %g: l = (%.6f, %.6f, %.6f)\n",
 	       o->azimuth, o->altitude, l[0], l[1], l[2]);
+	if (job->lights == 2) {
+		const double *l2 = job->shade2.l;
+		printf("light 2    azimuth %g, altitude %g: l = (%.6f, %.6f, %.6f)\n",
+		       o->azimuth2, o->altitude, l2[0], l2[1], l2[2]);
+	}
 	if (job->method->multiscale) {
 		const struct shade_params *p = &job->shade;
 		printf("gain       a = %g, eps = %g\n", p->a, p->eps);
@@ -84,6 +90,31 @@ void explain_print(const struct options *o, const struct dem *d,
 	} else if (job->method == &shade_toon) {
 		printf("gain       a = %g\n", job->shade.a);
 	}
+	/* The passes over each tile, in order. */
+	int lights = job->lights == 2 ? 2 : 1;
+	printf("passes     slopes (Horn) once\n");
+	if (job->method->multiscale) {
+		printf("           smoothing: %d scales, once%s\n", job->shade.b,
+		       lights == 2 ? " (shared by both lights)" : "");
+		for (int i = 1; i <= lights; i++)
+			printf("           shading light %d: %d detail terms and the "
+			       "base coat%s\n", i, job->shade.b,
+			       job->layers ? ", each kept as a layer" : "");
+	} else {
+		for (int i = 1; i <= lights; i++)
+			printf("           shading light %d: %s\n", i, job->method->name);
+	}
+	if (k->map2d)
+		printf("           colour: 2D map %s of (c, c')\n", o->colormap2d);
+	else if (k->map)
+		printf("           colour: map %s of c\n", o->colormap);
+	if (k->tint)
+		printf("           tint: %s by height, blended by %s\n", o->tint,
+		       k->blend == COMPOSE_SOFT ? "soft light" : "multiply");
+	printf("bands      ");
+	for (int i = 0; i < nbands; i++)
+		printf("%s%s", i ? " " : "", bands[i].name);
+	printf("\n");
 	struct tiles t;
 	render_plan(job, &t);
 	int ww = job->ww ? job->ww : job->w, wh = job->ww ? job->wh : job->h;
@@ -98,5 +129,6 @@ void explain_print(const struct options *o, const struct dem *d,
 	       o->mem_limit / (1024.0 * 1024.0));
 	if (o->output)
 		printf("output     %s: %s, %s\n", o->output, o->format,
-		       GDALGetDataTypeName(o->type));
+		       GDALGetDataTypeName(output_is_exr(o->format) ? GDT_Float32
+		                                                    : o->type));
 }

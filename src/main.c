@@ -11,9 +11,12 @@
 #endif
 
 #include <cpl_conv.h>
+#include <cpl_string.h>
 #include <cpl_vsi.h>
 #include <gdal.h>
 
+#include "colours.h"
+#include "compose.h"
 #include "dem.h"
 #include "exshade.h"
 #include "explain.h"
@@ -53,10 +56,35 @@ static void remove_temp_on_signal(const char *path)
 	signal(SIGHUP, on_signal);
 }
 
+/* Where the render's tiles go: through the composer (colour maps, tint,
+ * alpha) into the output. */
+struct sink {
+	const struct compose *compose;
+	struct output *out;
+	float *scratch;        /* the composed bands of one tile */
+	size_t cap;
+	int bands;
+};
+
 static int block_sink(void *data, int x, int y, int w, int h,
-                      const float *c, size_t stride)
+                      const float *c, size_t stride, size_t plane)
 {
-	return output_write_block(data, x, y, w, h, c, stride);
+	struct sink *s = data;
+	if (compose_is_identity(s->compose))
+		return output_write_block(s->out, x, y, w, h, c, stride, plane);
+	size_t n = (size_t)w * (size_t)h * (size_t)s->bands;
+	if (n > s->cap) {
+		free(s->scratch);
+		s->cap = 0;
+		if (!(s->scratch = malloc(n * sizeof(float)))) {
+			error_set("out of memory");
+			return -1;
+		}
+		s->cap = n;
+	}
+	compose_block(s->compose, c, stride, plane, w, h, s->scratch);
+	return output_write_block(s->out, x, y, w, h, s->scratch, (size_t)w,
+	                          (size_t)w * (size_t)h);
 }
 
 static int reader(void *data, int x0, int y0, int w, int h, float *z,
@@ -124,7 +152,6 @@ static void make_job(const struct options *o, struct dem *d,
 	if (job->mem_limit < o->mem_limit / 2) /* small limits: tiles first */
 		job->mem_limit = o->mem_limit / 2;
 	job->block_sink = block_sink;
-	job->band_bytes = output_type_bytes(o->type);
 	job->holes = d->has_nodata;
 	struct shade_params *p = &job->shade;
 	shade_light(o->azimuth, o->altitude, p->l);
@@ -133,6 +160,28 @@ static void make_job(const struct options *o, struct dem *d,
 	p->b = o->scales ? o->scales
 	                 : plan_default_scales(d->width, d->height, o->sigma);
 	plan_weights(p->b, o->sigma, o->power, o->contrast, p->k);
+	job->lights = o->colormap2d ? 2 : 1;
+	job->shade2 = job->shade;
+	shade_light(o->azimuth2, o->altitude, job->shade2.l);
+	job->heights = o->tint != NULL;
+	job->layers = o->layers;
+}
+
+/* The composer of the job's planes (compose.h), for the maps in C. */
+static void make_compose(const struct options *o, const struct render_job *job,
+                         const struct colours *c, struct compose *k)
+{
+	memset(k, 0, sizeof *k);
+	k->map = c->map;
+	k->map2d = c->map2d;
+	k->tint = c->tint;
+	k->blend = (enum compose_blend)o->blend;
+	k->alpha = o->alpha;
+	int n = job->lights == 2 ? 2 : 1;
+	k->plane_c2 = 1;
+	k->plane_z = job->heights ? n++ : -1;
+	k->plane_extra = n;
+	k->extra = render_planes(job) - n;
 }
 
 /* INPUT "-": standard input, read whole into GDAL's memory file system
@@ -170,6 +219,67 @@ static int slurp_stdin(void)
 	return 0;
 }
 
+/* Names of the layer planes (--layers): each light's base coat then its
+ * detail terms, "base", "detail00" ... (the second light's end in
+ * "_az2"); zero-padded so that EXR's alphabetical order is the bands'
+ * order. */
+struct names {
+	char text[2 * (XS_MAX_SCALES + 1)][24];
+	const char *names[2 * (XS_MAX_SCALES + 1)];
+	char *meta[8];
+	char **metadata;
+};
+
+static void make_names(const struct options *o, const struct render_job *job,
+                       struct names *n)
+{
+	int k = 0, b = job->shade.b;
+	for (int l = 0; job->layers && l < job->lights; l++)
+		for (int i = -1; i < b; i++, k++) {
+			const char *suffix = l ? "_az2" : "";
+			if (i < 0)
+				snprintf(n->text[k], sizeof n->text[k], "base%s", suffix);
+			else
+				snprintf(n->text[k], sizeof n->text[k], "detail%02d%s", i,
+				         suffix);
+			n->names[k] = n->text[k];
+		}
+	/* Provenance, so that a layered file can be re-weighted knowingly:
+	 * with --layers and in every EXR. */
+	memset(n->meta, 0, sizeof n->meta);
+	n->metadata = NULL;
+	if (!job->layers && !output_is_exr(o->format))
+		return;
+	char w[64 * (XS_MAX_SCALES + 1)] = "";
+	for (int i = 0; job->method->multiscale && i <= b; i++)
+		snprintf(w + strlen(w), sizeof w - strlen(w), "%s%.9g", i ? " " : "",
+		         job->shade.k[i]);
+	int m = 0;
+	n->meta[m++] = CPLStrdup(CPLSPrintf("method=%s", job->method->name));
+	n->meta[m++] = CPLStrdup(CPLSPrintf("light=azimuth %.9g altitude %.9g",
+	                                     o->azimuth, o->altitude));
+	if (job->lights == 2)
+		n->meta[m++] = CPLStrdup(CPLSPrintf(
+			"light2=azimuth %.9g altitude %.9g", o->azimuth2, o->altitude));
+	if (job->method->multiscale) {
+		n->meta[m++] = CPLStrdup(CPLSPrintf("weights=%s", w));
+		n->meta[m++] = CPLStrdup(CPLSPrintf(
+			"gain=%.9g", job->shade.a));
+	}
+	if (job->layers)
+		n->meta[m++] = CPLStrdup(
+			"layers=base = k_b (n_b . l), detailNN = k_i c_i for i = NN; "
+			"c = clamp(1/2 + 1/2 (base + sum of detailNN), 0, 1); "
+			"weights lists k_0 .. k_b");
+	n->metadata = n->meta;
+}
+
+static void free_names(struct names *n)
+{
+	for (int i = 0; i < 8; i++)
+		CPLFree(n->meta[i]);
+}
+
 static int run(const struct options *o)
 {
 	int status = EXIT_ERROR, win[4];
@@ -177,6 +287,10 @@ static int run(const struct options *o)
 	struct spacing *sp = NULL;
 	struct output *out = NULL;
 	struct render_job job;
+	struct colours colours = { 0 };
+	struct compose compose;
+	struct names names = { 0 };
+	struct sink sink = { 0 };
 	int ticks = -1;
 
 	/* Refuse early what cannot work: a raster onto a terminal. */
@@ -224,8 +338,20 @@ static int run(const struct options *o)
 		msg_warning("%s has no CRS: pixel units are taken as height units "
 		            "(give -s to set the scale)", o->input);
 	make_job(o, d, sp, win, &job);
+	if (colours_load(o, d, &colours) < 0)
+		goto fail;
+	make_compose(o, &job, &colours, &compose);
+	make_names(o, &job, &names);
+	int nbands = compose_bands(&compose);
+	struct output_band bands[3 + 1 + 2 * (XS_MAX_SCALES + 1)];
+	compose_describe(&compose, names.names, bands);
+	/* The output's band of rows, encoded, and the composed tile. */
+	job.band_bytes = nbands * (output_is_exr(o->format) ? 4.0
+	                           : output_type_bytes(o->type)) +
+	                 (compose_is_identity(&compose) ? 0 : 4.0 * nbands);
 	if (o->explain) {
-		explain_print(o, d, sp, &job, o->scales == 0);
+		explain_print(o, d, sp, &job, o->scales == 0, &compose, bands,
+		              nbands);
 		status = EXIT_OK;
 		goto done;
 	}
@@ -235,19 +361,23 @@ static int run(const struct options *o)
 	gt[0] += win[0] * gt[1];
 	gt[3] += win[1] * gt[5];
 	struct output_spec spec = {
-		.path = o->output, .format = o->format, .type = o->type,
+		.path = o->output, .format = o->format,
+		.type = output_is_exr(o->format) ? GDT_Float32 : o->type,
 		.options = o->create_options, .width = win[2], .height = win[3],
+		.nbands = nbands, .bands = bands,
 		.gt = d->has_gt ? gt : NULL, .wkt = d->wkt,
 		.src_has_nodata = d->has_nodata, .src_nodata = d->nodata,
+		.metadata = names.metadata,
 	};
 	if (!(out = output_open(&spec)))
 		goto fail;
+	sink = (struct sink){ &compose, out, NULL, 0, nbands };
 	remove_temp_on_signal(output_temp_path(out));
 	/* Tiles must all carry the weight channel if any cell is nodata. */
 	if (job.method->multiscale && dem_may_have_holes(d, &job.holes) < 0)
 		goto fail;
 	msg_set_quiet(o->quiet);
-	if (render_run(&job, NULL, out, msg_progress, &ticks) < 0)
+	if (render_run(&job, NULL, &sink, msg_progress, &ticks) < 0)
 		goto fail;
 	struct output *o2 = out;
 	out = NULL;
@@ -264,6 +394,9 @@ fail:
 done:
 	if (out)
 		output_abort(out);
+	free(sink.scratch);
+	free_names(&names);
+	colours_free(&colours);
 	spacing_free(sp);
 	dem_close(d);
 	VSIUnlink(stdin_path);

@@ -5,9 +5,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include <cpl_string.h>
 
+#include "compose.h"
 #include "exshade.h"
 #include "msg.h"
 #include "opt.h"
@@ -23,6 +25,8 @@ enum {
 	O_HELP = 'h', O_THREADS = 'j',
 	O_AZ = 256, O_ALT, O_SIGMA, O_CONTRAST, O_OF, O_CO, O_OT, O_EXPLAIN,
 	O_VERSION, O_SMOOTH, O_MEMLIMIT, O_SRCWIN, O_PROJWIN,
+	O_AZ2, O_COLORMAP, O_GAMMA, O_COLORMAP2D, O_TINT, O_BLEND, O_ALPHA,
+	O_LAYERS,
 };
 
 /* One table: getopt's names, the help text and the man page's order. */
@@ -62,6 +66,30 @@ static const struct opt_entry table[] = {
 	{ NULL, "--smooth", "NAME",
 	  "how the smoothed normals are computed: pyramid (default), exact or recursive",
 	  { "smooth" }, O_SMOOTH },
+	{ "Colour", "--colormap", "NAME|FILE",
+	  "colour map of the shading: gray, gamma, gooch, or a gdaldem "
+	  "color-relief file of levels 0..1", { "colormap" }, O_COLORMAP },
+	{ NULL, "--gamma", "G",
+	  "the gamma map's exponent: c^(1/G), > 0 (default 2.2)",
+	  { "gamma" }, O_GAMMA },
+	{ NULL, "--colormap2d", "NAME|FILE",
+	  "2D colour map of (c, c') from two lights: duotone, gray2d "
+	  "or an image file", { "colormap2d" }, O_COLORMAP2D },
+	{ NULL, "-az2, --azimuth2", "DEG",
+	  "azimuth of the second light (default 45); needs --colormap2d",
+	  { "az2", "azimuth2" }, O_AZ2 },
+	{ NULL, "--tint", "FILE",
+	  "hypsometric tint: a gdaldem color-relief file of heights, "
+	  "blended with the shading", { "tint" }, O_TINT },
+	{ NULL, "--blend", "MODE",
+	  "how the tint and the shading combine: multiply (default) or soft",
+	  { "blend" }, O_BLEND },
+	{ NULL, "-alpha", NULL,
+	  "add an alpha band: 0 on nodata, opaque elsewhere", { "alpha" },
+	  O_ALPHA },
+	{ NULL, "--layers", NULL,
+	  "add one band per term of eq. 5 (EXR or -ot Float32)",
+	  { "layers" }, O_LAYERS },
 	{ "Geometry", "-z, --zfactor", "F",
 	  "vertical exaggeration of the heights, > 0 (default 1)",
 	  { "zfactor" }, O_ZFACTOR },
@@ -70,11 +98,11 @@ static const struct opt_entry table[] = {
 	  "(default: from the CRS)", { "scale" }, O_SCALE },
 	{ NULL, "-b, --band", "N", "input band (default 1)", { "band" }, O_BAND },
 	{ "Output", "-of", "FORMAT",
-	  "GDAL raster format that can write: GTiff (default), COG, PNG ...",
+	  "GTiff (default), COG, PNG ... any GDAL format that writes, or EXR",
 	  { "of" }, O_OF },
 	{ NULL, "-co", "NAME=VALUE", "creation option, repeatable",
 	  { "co" }, O_CO },
-	{ NULL, "-ot", "TYPE", "Byte (default), UInt16 or Float32",
+	{ NULL, "-ot", "TYPE", "Byte (default), UInt16 or Float32 (EXR: always Float32)",
 	  { "ot" }, O_OT },
 	{ NULL, "-srcwin", "X Y W H",
 	  "render only this window (pixels), with the context around it",
@@ -284,6 +312,7 @@ static int take(int id, const char *arg, struct options *o)
 		o->create_options = CSLAddString(o->create_options, arg);
 		return 0;
 	case O_OT:
+		o->has_type = true;
 		if (strcmp(arg, "Byte") == 0)
 			o->type = GDT_Byte;
 		else if (strcmp(arg, "UInt16") == 0)
@@ -323,6 +352,44 @@ static int take(int id, const char *arg, struct options *o)
 			return -1;
 		o->has_projwin = true;
 		return 0;
+	case O_AZ2:
+		o->has_azimuth2 = true;
+		return opt_number("-az2", arg, -BIG, BIG, &o->azimuth2);
+	case O_COLORMAP:
+		o->colormap = arg;
+		return 0;
+	case O_COLORMAP2D:
+		o->colormap2d = arg;
+		return 0;
+	case O_TINT:
+		o->tint = arg;
+		return 0;
+	case O_GAMMA:
+		o->has_gamma = true;
+		if (opt_number("--gamma", arg, 0, 1e6, &o->gamma) < 0)
+			return -1;
+		if (o->gamma <= 0) {
+			error_set("--gamma: must be greater than 0");
+			return -1;
+		}
+		return 0;
+	case O_BLEND:
+		o->has_blend = true;
+		if (strcmp(arg, "multiply") == 0)
+			o->blend = COMPOSE_MULTIPLY;
+		else if (strcmp(arg, "soft") == 0)
+			o->blend = COMPOSE_SOFT;
+		else {
+			error_set("--blend: '%s' is not multiply or soft", arg);
+			return -1;
+		}
+		return 0;
+	case O_ALPHA:
+		o->alpha = true;
+		return 0;
+	case O_LAYERS:
+		o->layers = true;
+		return 0;
 	case O_QUIET:
 		o->quiet = true;
 		return 0;
@@ -350,6 +417,48 @@ static void defaults(struct options *o)
 	o->format = "GTiff";
 	o->type = GDT_Byte;
 	o->mem_limit = 512.0 * 1024 * 1024;
+	o->azimuth2 = 45;
+	o->gamma = 2.2;
+	o->blend = COMPOSE_MULTIPLY;
+}
+
+/* Options that make sense only together, checked once all are read. */
+static int check_combinations(const struct options *o)
+{
+	if (o->colormap && o->colormap2d) {
+		error_set("--colormap and --colormap2d: choose one");
+		return -1;
+	}
+	if (o->has_azimuth2 && !o->colormap2d) {
+		error_set("-az2: the second light is used only by --colormap2d");
+		return -1;
+	}
+	if (o->has_gamma && !(o->colormap && strcmp(o->colormap, "gamma") == 0)) {
+		error_set("--gamma: applies only to --colormap gamma");
+		return -1;
+	}
+	if (o->has_blend && !o->tint) {
+		error_set("--blend: applies only with --tint");
+		return -1;
+	}
+	bool exr = strcasecmp(o->format, "EXR") == 0;
+	if (exr && o->has_type && o->type != GDT_Float32) {
+		error_set("-of EXR: EXR output is Float32 (drop -ot)");
+		return -1;
+	}
+	if (o->layers) {
+		if (!shade_find(o->method)->multiscale) {
+			error_set("--layers: -m %s has a single term; layers need a "
+			          "multiscale method (exaggerated)", o->method);
+			return -1;
+		}
+		if (!exr && o->type != GDT_Float32) {
+			error_set("--layers: the terms are signed floats; write -of EXR "
+			          "or -ot Float32");
+			return -1;
+		}
+	}
+	return 0;
 }
 
 static bool is_window_option(const char *a)
@@ -458,6 +567,10 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 	}
 	o->input = argv[optind];
 	o->output = rest == 2 ? argv[optind + 1] : NULL;
+	if (check_combinations(o) < 0) {
+		msg_error("%s", error_message());
+		return OPT_EXIT_USAGE;
+	}
 	return OPT_RUN;
 }
 

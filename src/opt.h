@@ -15,6 +15,16 @@ struct options {
 	int scales;                 /* b; 0: from the raster size */
 	double sigma, power, contrast;
 	int band;
+	/* colour */
+	double azimuth2;            /* the second light (2D colour maps) */
+	bool has_azimuth2;
+	const char *colormap, *colormap2d, *tint;  /* NAME or FILE */
+	double gamma;
+	bool has_gamma;
+	int blend;                  /* enum compose_blend */
+	bool has_blend;
+	bool alpha, layers;
+	bool has_type;              /* -ot given */
 	const char *format;
 	char **create_options;      /* CSL list, owned */
 	GDALDataType type;

@@ -1,4 +1,5 @@
 /* output.c - writing the shaded raster through GDAL. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,23 +11,31 @@
 #include <cpl_string.h>
 #include <cpl_vsi.h>
 
+#include "exr.h"
 #include "exshade.h"
 #include "output.h"
 
 struct output {
 	struct output_spec spec;
-	GDALDriverH driver;
+	GDALDriverH driver;    /* NULL for EXR */
 	GDALDatasetH ds;       /* the temporary file, or a MEM dataset */
+	struct exr_writer *exr;
 	bool via_copy;         /* driver has CreateCopy only (COG, PNG ...) */
 	bool to_stdout;        /* OUTPUT "-": streamed to standard output */
 	char *tmp;             /* temporary name beside the output */
-	void *buf;             /* one encoded row */
-	double nodata;
-	unsigned char *band;   /* encoded rows of the band being filled */
+	double nodata;         /* of the float bands */
+	int tb;                /* bytes per sample */
+	unsigned char *band;   /* encoded rows of the band of rows being
+	                        * filled, band-sequential */
 	size_t band_cap;
 	int band_y, band_h;
 	long band_filled;      /* pixels of the band received */
 };
+
+bool output_is_exr(const char *format)
+{
+	return EQUAL(format, "EXR");
+}
 
 static const char *gdal_reason(const char *fallback)
 {
@@ -36,6 +45,10 @@ static const char *gdal_reason(const char *fallback)
 
 GDALDriverH output_driver(const char *format)
 {
+	if (output_is_exr(format)) {
+		error_set("internal: EXR is not a GDAL driver here");
+		return NULL;
+	}
 	GDALDriverH d = GDALGetDriverByName(format);
 	if (!d || !GDALGetMetadataItem(d, GDAL_DCAP_RASTER, NULL)) {
 		error_set("-of %s: no such GDAL raster format (gdalinfo --formats "
@@ -72,19 +85,106 @@ static int setup_bands(struct output *o)
 		return -1;
 	if (s->wkt && *s->wkt && GDALSetProjection(o->ds, s->wkt) != CE_None)
 		return -1;
-	GDALRasterBandH band = GDALGetRasterBand(o->ds, 1);
-	o->nodata = 0;
-	if (s->type == GDT_Float32)
-		o->nodata = s->src_has_nodata ? s->src_nodata : NAN;
-	if (GDALSetRasterNoDataValue(band, o->nodata) != CE_None)
-		CPLErrorReset(); /* a format without nodata: not fatal */
+	for (int i = 0; s->metadata && s->metadata[i]; i++) {
+		char *key = NULL;
+		const char *v = CPLParseNameValue(s->metadata[i], &key);
+		if (key && v)
+			GDALSetMetadataItem(o->ds, key, v, NULL);
+		CPLFree(key);
+	}
+	for (int k = 0; k < s->nbands; k++) {
+		const struct output_band *b = &s->bands[k];
+		GDALRasterBandH band = GDALGetRasterBand(o->ds, k + 1);
+		/* Formats without these (PNG's grey, nodata) are not fatal. */
+		CPLPushErrorHandler(CPLQuietErrorHandler);
+		GDALSetRasterColorInterpretation(band, b->interp);
+		if (b->kind == OUTPUT_RAW && b->name)
+			GDALSetDescription(band, b->name);
+		if (s->type == GDT_Float32 && b->kind != OUTPUT_ALPHA)
+			GDALSetRasterNoDataValue(band, o->nodata);
+		else if (b->kind == OUTPUT_SHADE)
+			GDALSetRasterNoDataValue(band, 0);
+		CPLPopErrorHandler();
+		CPLErrorReset();
+	}
 	return 0;
+}
+
+/* Creation options with what a colour image needs in GeoTIFF, unless the
+ * user said otherwise: RGB photometry, an alpha band marked as alpha. */
+static char **creation_options(const struct output *o)
+{
+	const struct output_spec *s = &o->spec;
+	char **opts = CSLDuplicate(s->options);
+	const char *drv = GDALGetDriverShortName(o->driver);
+	if (!EQUAL(drv, "GTiff") && !EQUAL(drv, "COG"))
+		return opts;
+	int colour = 0, alpha = 0;
+	for (int k = 0; k < s->nbands; k++) {
+		colour += s->bands[k].kind == OUTPUT_COLOUR;
+		alpha += s->bands[k].kind == OUTPUT_ALPHA;
+	}
+	if (EQUAL(drv, "GTiff") && colour == 3 &&
+	    !CSLFetchNameValue(opts, "PHOTOMETRIC"))
+		opts = CSLSetNameValue(opts, "PHOTOMETRIC", "RGB");
+	if (EQUAL(drv, "GTiff") && alpha && !CSLFetchNameValue(opts, "ALPHA"))
+		opts = CSLSetNameValue(opts, "ALPHA", "YES");
+	return opts;
+}
+
+/* EXR: creation options are COMPRESS=NAME only. */
+static int exr_open(struct output *o)
+{
+	const struct output_spec *s = &o->spec;
+	const char *compression = NULL;
+	for (int i = 0; s->options && s->options[i]; i++) {
+		char *key = NULL;
+		const char *v = CPLParseNameValue(s->options[i], &key);
+		int ok = key && v && EQUAL(key, "COMPRESS");
+		CPLFree(key);
+		if (!ok) {
+			error_set("-co %s: EXR output takes only COMPRESS=NAME",
+			          s->options[i]);
+			return -1;
+		}
+		compression = v;
+	}
+	const char *names[64], *attr_names[32], *attr_values[32];
+	char *keys[32] = { 0 };
+	int nattrs = 0;
+	if (s->nbands > 64) {
+		error_set("EXR output: %d channels, at most 64", s->nbands);
+		return -1;
+	}
+	for (int k = 0; k < s->nbands; k++)
+		names[k] = s->bands[k].name;
+	for (int i = 0; s->metadata && s->metadata[i] && nattrs < 32; i++) {
+		char *key = NULL;
+		const char *v = CPLParseNameValue(s->metadata[i], &key);
+		if (key && v) {
+			keys[nattrs] = CPLStrdup(CPLSPrintf("exshade:%s", key));
+			attr_names[nattrs] = keys[nattrs];
+			attr_values[nattrs++] = v;
+		}
+		CPLFree(key);
+	}
+	struct exr_spec es = {
+		.path = o->tmp, .width = s->width, .height = s->height,
+		.nchannels = s->nbands, .names = names, .gt = s->gt, .wkt = s->wkt,
+		.compression = compression, .attr_names = attr_names,
+		.attr_values = attr_values, .nattrs = nattrs,
+	};
+	o->exr = exr_writer_open(&es);
+	for (int i = 0; i < nattrs; i++)
+		CPLFree(keys[i]);
+	return o->exr ? 0 : -1;
 }
 
 struct output *output_open(const struct output_spec *spec)
 {
-	GDALDriverH drv = output_driver(spec->format);
-	if (!drv)
+	bool exr = output_is_exr(spec->format);
+	GDALDriverH drv = exr ? NULL : output_driver(spec->format);
+	if (!exr && !drv)
 		return NULL;
 	struct output *o = calloc(1, sizeof *o);
 	if (!o) {
@@ -94,22 +194,36 @@ struct output *output_open(const struct output_spec *spec)
 	o->spec = *spec;
 	o->driver = drv;
 	o->to_stdout = strcmp(spec->path, "-") == 0;
-	o->via_copy = o->to_stdout ||
-	              !GDALGetMetadataItem(drv, GDAL_DCAP_CREATE, NULL);
+	o->tb = exr ? 4 : output_type_bytes(spec->type);
+	o->nodata = spec->src_has_nodata && spec->type == GDT_Float32 && !exr
+	          ? spec->src_nodata : NAN;
+	if (exr && o->to_stdout) {
+		error_set("EXR cannot be written to standard output (its chunk "
+		          "table is written last); name an OUTPUT file");
+		goto fail;
+	}
+	o->via_copy = !exr && (o->to_stdout ||
+	              !GDALGetMetadataItem(drv, GDAL_DCAP_CREATE, NULL));
 	o->tmp = o->to_stdout ? strdup("/vsistdout/") : temp_name(spec->path);
-	o->buf = malloc((size_t)spec->width * 4);
-	if (!o->tmp || !o->buf) {
+	if (!o->tmp) {
 		error_set("out of memory");
 		goto fail;
+	}
+	if (exr) {
+		if (exr_open(o) < 0)
+			goto fail;
+		return o;
 	}
 	CPLErrorReset();
 	if (o->via_copy) {
 		GDALDriverH mem = GDALGetDriverByName("MEM");
-		o->ds = GDALCreate(mem, "", spec->width, spec->height, 1, spec->type,
-		                   NULL);
+		o->ds = GDALCreate(mem, "", spec->width, spec->height, spec->nbands,
+		                   spec->type, NULL);
 	} else {
-		o->ds = GDALCreate(drv, o->tmp, spec->width, spec->height, 1,
-		                   spec->type, spec->options);
+		char **opts = creation_options(o);
+		o->ds = GDALCreate(drv, o->tmp, spec->width, spec->height,
+		                   spec->nbands, spec->type, opts);
+		CSLDestroy(opts);
 	}
 	if (!o->ds) {
 		error_set("%s: cannot create: %s", spec->path,
@@ -132,31 +246,59 @@ int output_type_bytes(GDALDataType type)
 	return GDALGetDataTypeSizeBytes(type);
 }
 
-/* N shaded values into the output's type at DST (method.md section 6). */
-static void encode(const struct output *o, const float *c, int n, void *dst)
+static inline float encode_float(const struct output_band *b, float v,
+                                 float nodata)
 {
-	switch (o->spec.type) {
-	case GDT_Byte:
+	return b->kind == OUTPUT_ALPHA || v == v ? v : nodata;
+}
+
+/* N values of band B into the output's type at DST (method.md section
+ * 6, and enum output_kind). */
+static void encode(const struct output *o, const struct output_band *b,
+                   const float *c, int n, void *dst)
+{
+	GDALDataType t = o->exr ? GDT_Float32 : o->spec.type;
+	if (t == GDT_Float32) {
+		float nodata = (float)o->nodata;
 		for (int x = 0; x < n; x++)
-			((unsigned char *)dst)[x] = output_byte(c[x]);
-		break;
-	case GDT_UInt16:
-		for (int x = 0; x < n; x++)
-			((unsigned short *)dst)[x] = output_uint16(c[x]);
-		break;
-	default:
-		for (int x = 0; x < n; x++)
-			((float *)dst)[x] = isnan(c[x]) ? (float)o->nodata : c[x];
-		break;
+			((float *)dst)[x] = encode_float(b, c[x], nodata);
+		return;
+	}
+	double full = t == GDT_Byte ? 255.0 : 65535.0;
+	for (int x = 0; x < n; x++) {
+		double v;
+		switch (b->kind) {
+		case OUTPUT_SHADE: /* the rounding gdaldem's Byte output has */
+			v = t == GDT_Byte ? output_byte(c[x]) : output_uint16(c[x]);
+			break;
+		case OUTPUT_COLOUR:
+			v = (int)(full * (c[x] != c[x] ? b->fill : c[x]) + 0.5);
+			break;
+		default: /* alpha, and raw (never integer: refused before) */
+			v = (int)(full * (c[x] > 0 ? c[x] < 1 ? c[x] : 1 : 0) + 0.5);
+			break;
+		}
+		if (t == GDT_Byte)
+			((unsigned char *)dst)[x] = (unsigned char)v;
+		else
+			((unsigned short *)dst)[x] = (unsigned short)v;
 	}
 }
 
-static int write_rows(struct output *o, int y, int h, const void *data)
+static int write_rows(struct output *o, int y, int h, void *data)
 {
-	int w = o->spec.width;
+	int w = o->spec.width, nb = o->spec.nbands, tb = o->tb;
+	size_t plane = (size_t)w * (size_t)h;
+	if (o->exr) {
+		const float *planes[64];
+		for (int k = 0; k < nb; k++)
+			planes[k] = (const float *)data + (size_t)k * plane;
+		return exr_writer_rows(o->exr, y, h, planes, (size_t)w);
+	}
 	CPLErrorReset();
-	if (GDALRasterIO(GDALGetRasterBand(o->ds, 1), GF_Write, 0, y, w, h,
-	                 (void *)data, w, h, o->spec.type, 0, 0) != CE_None) {
+	if (GDALDatasetRasterIO(o->ds, GF_Write, 0, y, w, h, data, w, h,
+	                        o->spec.type, nb, NULL, tb, (GSpacing)w * tb,
+	                        (GSpacing)(plane * (size_t)tb)) != CE_None) {
 		error_set("%s: write error: %s", o->spec.path,
 		          gdal_reason("I/O error"));
 		return -1;
@@ -164,18 +306,19 @@ static int write_rows(struct output *o, int y, int h, const void *data)
 	return 0;
 }
 
-int output_write_row(struct output *o, int y, const float *c)
+int output_write_row(struct output *o, int y, const float *c, size_t plane)
 {
-	encode(o, c, o->spec.width, o->buf);
-	return write_rows(o, y, 1, o->buf);
+	return output_write_block(o, 0, y, o->spec.width, 1, c,
+	                          (size_t)o->spec.width, plane);
 }
 
 int output_write_block(struct output *o, int x, int y, int w, int h,
-                       const float *c, size_t stride)
+                       const float *c, size_t stride, size_t plane)
 {
-	int tb = output_type_bytes(o->spec.type), W = o->spec.width;
+	int tb = o->tb, W = o->spec.width, nb = o->spec.nbands;
+	size_t bplane = (size_t)W * (size_t)h * (size_t)tb;
 	if (o->band_filled == 0) {
-		size_t need = (size_t)W * (size_t)h * (size_t)tb;
+		size_t need = bplane * (size_t)nb;
 		if (need > o->band_cap) {
 			free(o->band);
 			o->band_cap = 0;
@@ -193,9 +336,12 @@ int output_write_block(struct output *o, int x, int y, int w, int h,
 		          o->band_y);
 		return -1;
 	}
-	for (int r = 0; r < h; r++)
-		encode(o, c + (size_t)r * stride, w,
-		       o->band + ((size_t)r * W + (size_t)x) * (size_t)tb);
+	for (int k = 0; k < nb; k++)
+		for (int r = 0; r < h; r++)
+			encode(o, &o->spec.bands[k],
+			       c + (size_t)k * plane + (size_t)r * stride, w,
+			       o->band + (size_t)k * bplane +
+			           ((size_t)r * W + (size_t)x) * (size_t)tb);
 	o->band_filled += (long)w * h;
 	if (o->band_filled < (long)W * h)
 		return 0;
@@ -210,7 +356,7 @@ static void delete_temp(struct output *o)
 		return;
 	if (o->tmp && VSIStatL(o->tmp, &st) == 0) {
 		CPLPushErrorHandler(CPLQuietErrorHandler);
-		if (GDALDeleteDataset(o->driver, o->tmp) != CE_None)
+		if (!o->driver || GDALDeleteDataset(o->driver, o->tmp) != CE_None)
 			VSIUnlink(o->tmp);
 		CPLPopErrorHandler();
 	}
@@ -219,7 +365,6 @@ static void delete_temp(struct output *o)
 static void output_free(struct output *o)
 {
 	free(o->tmp);
-	free(o->buf);
 	free(o->band);
 	free(o);
 }
@@ -229,9 +374,28 @@ const char *output_temp_path(const struct output *o)
 	return o->to_stdout ? NULL : o->tmp;
 }
 
+/* EXR: finish the file, then rename it onto OUTPUT. */
+static int exr_commit(struct output *o)
+{
+	struct exr_writer *w = o->exr;
+	o->exr = NULL;
+	if (exr_writer_close(w) < 0)
+		return -1;
+	if (rename(o->tmp, o->spec.path) != 0) {
+		error_set("%s: cannot rename %s onto it: %s", o->spec.path, o->tmp,
+		          strerror(errno));
+		return -1;
+	}
+	return 0;
+}
+
 int output_commit(struct output *o)
 {
 	int rc = -1;
+	if (o->exr) {
+		rc = exr_commit(o);
+		goto cleanup;
+	}
 	CPLErrorReset();
 	if (o->via_copy) {
 		char **opts = CSLDuplicate(o->spec.options);
@@ -287,6 +451,10 @@ void output_abort(struct output *o)
 {
 	if (!o)
 		return;
+	if (o->exr) {
+		exr_writer_abort(o->exr);
+		o->exr = NULL;
+	}
 	if (o->ds) {
 		CPLPushErrorHandler(CPLQuietErrorHandler);
 		GDALClose(o->ds);

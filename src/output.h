@@ -10,17 +10,43 @@
 #include <stdbool.h>
 #include <gdal.h>
 
+/* What a band holds, which decides its encoding (method.md section 6):
+ * values in [0, 1], NaN at nodata. */
+enum output_kind {
+	OUTPUT_SHADE,    /* grey shading: Byte 1 + round(254 v), 0 = nodata;
+	                  * UInt16 1 + round(65534 v); Float32 v, NaN */
+	OUTPUT_COLOUR,   /* a colour component: round(255 v), round(65535 v),
+	                  * v; at nodata FILL (integer types) or NaN (Float32) */
+	OUTPUT_ALPHA,    /* 0 or 1: 0 / 255 / 65535, 0 / 1 */
+	OUTPUT_RAW,      /* any float (layers): Float32 only, as it is */
+};
+
+struct output_band {
+	enum output_kind kind;
+	const char *name;          /* EXR channel name, GDAL band description */
+	GDALColorInterp interp;
+	float fill;
+};
+
 struct output_spec {
 	const char *path;
-	const char *format;        /* GDAL driver short name */
+	const char *format;        /* GDAL driver short name, or "EXR" */
 	GDALDataType type;         /* Byte, UInt16 or Float32 */
 	char **options;            /* creation options (not owned) */
 	int width, height;
+	int nbands;
+	const struct output_band *bands;
 	const double *gt;          /* NULL: none */
 	const char *wkt;           /* "" or NULL: none */
 	bool src_has_nodata;       /* Float32 keeps the input's nodata value */
 	double src_nodata;
+	/* Metadata items NAME=VALUE (GDAL metadata, EXR string attributes
+	 * "exshade:NAME"); NULL-terminated, not owned. */
+	char **metadata;
 };
+
+/* Whether FORMAT is OpenEXR (written with OpenEXR's C core, not GDAL). */
+bool output_is_exr(const char *format);
 
 struct output;
 
@@ -28,14 +54,14 @@ struct output;
 GDALDriverH output_driver(const char *format);
 
 struct output *output_open(const struct output_spec *spec);
-/* Row Y of shaded values c in [0,1], NaN for nodata. */
-int output_write_row(struct output *o, int y, const float *c);
-/* A W x H block at (X, Y), rows STRIDE apart.  Blocks of one band of rows
- * (same Y and H) are kept, encoded, until the band is whole, then written
- * as whole rows, in order. */
+/* Row Y: band K's values at C + K * PLANE. */
+int output_write_row(struct output *o, int y, const float *c, size_t plane);
+/* A W x H block at (X, Y), rows STRIDE apart, band K at C + K * PLANE.
+ * Blocks of one band of rows (same Y and H) are kept, encoded, until the
+ * band is whole, then written as whole rows, in order. */
 int output_write_block(struct output *o, int x, int y, int w, int h,
-                       const float *c, size_t stride);
-/* Bytes per pixel of that band (the output data type's size). */
+                       const float *c, size_t stride, size_t plane);
+/* Bytes per pixel of one band (the output data type's size). */
 int output_type_bytes(GDALDataType type);
 int output_commit(struct output *o);      /* frees O */
 /* The temporary file O writes (NULL for standard output), for a signal

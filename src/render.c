@@ -26,6 +26,50 @@ struct region {
 	float *hz;             /* heights with a 1-cell border: (w+2) x (h+2) */
 };
 
+/* Where each plane of render_planes() is. */
+struct planes {
+	int lights;            /* 1 or 2 */
+	int z;                 /* heights, or -1 */
+	int layers;            /* light L's terms from LAYERS + L (b + 1), or -1 */
+	int n;
+};
+
+static struct planes planes_of(const struct render_job *job)
+{
+	struct planes p;
+	p.lights = job->lights == 2 ? 2 : 1;
+	p.n = p.lights;
+	p.z = job->heights ? p.n++ : -1;
+	p.layers = -1;
+	if (job->layers && job->method->multiscale) {
+		p.layers = p.n;
+		p.n += p.lights * (job->shade.b + 1);
+	}
+	return p;
+}
+
+int render_planes(const struct render_job *job)
+{
+	return planes_of(job).n;
+}
+
+/* The shading parameters of light L. */
+static const struct shade_params *light(const struct render_job *job, int l)
+{
+	return l == 0 ? &job->shade : &job->shade2;
+}
+
+/* The heights of the core's rows into plane Z, NaN at nodata. */
+static void copy_heights(const struct region *r, int cx, int cy, int cw,
+                         int ch, float *dst, size_t bstride)
+{
+	size_t hstride = (size_t)r->g.w + 2;
+	for (int y = 0; y < ch; y++)
+		memcpy(dst + (size_t)y * bstride,
+		       r->hz + (size_t)(cy + y + 1) * hstride + cx + 1,
+		       sizeof(float) * (size_t)cw);
+}
+
 /* Scratch of one thread computing slopes: 3 padded rows, one row out. */
 struct slopes {
 	float *rows;
@@ -166,19 +210,26 @@ static void region_close(struct region *r)
 
 /* Single-scale methods: every core cell from its own 3x3 window. */
 static int region_single(struct region *r, int cx, int cy, int cw, int ch,
-                         float *band, size_t bstride, struct progress *pr)
+                         float *band, size_t bstride, size_t bplane,
+                         struct progress *pr)
 {
 	const struct render_job *j = r->job;
+	struct planes pl = planes_of(j);
 	struct slopes s;
 	if (slopes_open(&s, r->g.w) < 0)
 		return -1;
+	if (pl.z >= 0)
+		copy_heights(r, cx, cy, cw, ch, band + pl.z * bplane, bstride);
 	for (int y = 0; y < ch; y++) {
 		slopes_row(r, &s, cy + y);
-		float *o = band + (size_t)y * bstride;
-		for (int x = 0; x < cw; x++) {
-			double zx = s.zx[cx + x], zy = s.zy[cx + x];
-			o[x] = isnan(zx) ? NAN
-			                 : (float)j->method->pixel(zx, zy, &j->shade);
+		for (int l = 0; l < pl.lights; l++) {
+			float *o = band + l * bplane + (size_t)y * bstride;
+			const struct shade_params *sp = light(j, l);
+			for (int x = 0; x < cw; x++) {
+				double zx = s.zx[cx + x], zy = s.zy[cx + x];
+				o[x] = isnan(zx) ? NAN
+				                 : (float)j->method->pixel(zx, zy, sp);
+			}
 		}
 		if ((y % 256 == 255) && report(pr, (y + 1.0) / ch) < 0) {
 			slopes_close(&s);
@@ -232,8 +283,9 @@ static int base_field(const struct region *r, struct field *base)
 
 static int region_multiscale(struct region *r, int cx, int cy, int cw,
                              int ch, float *band, size_t bstride,
-                             struct progress *pr)
+                             size_t bplane, struct progress *pr)
 {
+	struct planes pl = planes_of(r->job);
 	const struct render_job *job = r->job;
 	const struct shade_method *m = job->method;
 	const struct smooth_method *sm = job->smooth;
@@ -241,7 +293,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	int w = g->w, h = g->h, b = job->shade.b, rc = -1;
 	size_t n = (size_t)w * (size_t)h;
 	struct field base = { 0 }, fa = { 0 }, fb = { 0 };
-	float *sum = NULL;
+	float *sum[2] = { NULL, NULL }, *term = NULL;
 	void *state = NULL;
 	double sigma[XS_MAX_SCALES + 1], done = 1.0;
 	struct rect core = { cx, cy, cx + cw, cy + ch };
@@ -251,7 +303,9 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	if (field_alloc(&base, n, r->holes) < 0 ||
 	    field_alloc(&fa, n, r->holes) < 0 ||
 	    field_alloc(&fb, n, r->holes) < 0 ||
-	    !(sum = mem_calloc(n * sizeof(float))) ||
+	    !(sum[0] = mem_calloc(n * sizeof(float))) ||
+	    (pl.lights == 2 && !(sum[1] = mem_calloc(n * sizeof(float)))) ||
+	    (pl.layers >= 0 && !(term = mem_calloc(n * sizeof(float)))) ||
 	    !(state = sm->start(g, sigma, b)))
 		goto cleanup;
 	if (base_field(r, &base) < 0 || report(pr, done) < 0)
@@ -265,11 +319,30 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		double sp = i == 1 ? 0.0 : sigma[i - 1];
 		if (sm->scale(state, &base, prev, sp, sigma[i], &core, cur) < 0)
 			goto cleanup;
-		/* Shading is needed only where the tile keeps its pixels. */
+		/* Shading is needed only where the tile keeps its pixels.  A
+		 * layer is the term alone (0 + t is t exactly, so the sum is the
+		 * same as without layers). */
+		for (int l = 0; l < pl.lights; l++) {
+			const struct shade_params *sp = light(job, l);
+			float *lay = pl.layers < 0 ? NULL
+			           : band + (pl.layers + l * (b + 1) + i) * bplane;
 #pragma omp parallel for schedule(static)
-		for (int y = cy; y < cy + ch; y++)
-			m->detail(prev, cur, i - 1, (size_t)y * w + cx, cw, &job->shade,
-			          sum);
+			for (int y = cy; y < cy + ch; y++) {
+				size_t off = (size_t)y * w + cx;
+				if (!lay) {
+					m->detail(prev, cur, i - 1, off, cw, sp, sum[l]);
+					continue;
+				}
+				float *t = term + off, *s = sum[l] + off,
+				      *o = lay + (size_t)(y - cy) * bstride;
+				memset(t, 0, sizeof(float) * (size_t)cw);
+				m->detail(prev, cur, i - 1, off, cw, sp, term);
+				for (int x = 0; x < cw; x++) {
+					o[x] = t[x];
+					s[x] += t[x];
+				}
+			}
+		}
 		struct field *next = prev == &base ? spare : (struct field *)prev;
 		prev = cur;
 		cur = next;
@@ -277,15 +350,30 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			goto cleanup;
 	}
 	size_t hstride = (size_t)w + 2;
+	if (pl.z >= 0)
+		copy_heights(r, cx, cy, cw, ch, band + pl.z * bplane, bstride);
 #pragma omp parallel for schedule(static)
 	for (int y = 0; y < ch; y++) {
 		size_t off = (size_t)(cy + y) * w + cx;
-		float *o = band + (size_t)y * bstride;
-		m->finish(prev, off, cw, &job->shade, sum, o);
 		const float *hz = r->hz + (size_t)(cy + y + 1) * hstride + cx + 1;
-		for (int x = 0; x < cw; x++)
-			if (isnan(hz[x]))
-				o[x] = NAN;
+		for (int l = 0; l < pl.lights; l++) {
+			const struct shade_params *sp = light(job, l);
+			float *o = band + l * bplane + (size_t)y * bstride;
+			m->finish(prev, off, cw, sp, sum[l], o);
+			float *base = NULL;
+			if (pl.layers >= 0) {
+				base = band + (pl.layers + l * (b + 1)) * bplane +
+				       (size_t)y * bstride;
+				m->base(prev, off, cw, sp, base);
+			}
+			/* Nodata stays nodata in every plane. */
+			for (int x = 0; x < cw; x++)
+				if (isnan(hz[x])) {
+					o[x] = NAN;
+					for (int k = 0; base && k <= b; k++)
+						base[k * bplane + x] = NAN;
+				}
+		}
 	}
 	rc = 0;
 cleanup:
@@ -294,7 +382,9 @@ cleanup:
 	field_free(&base);
 	field_free(&fa);
 	field_free(&fb);
-	mem_release(sum);
+	mem_release(sum[0]);
+	mem_release(sum[1]);
+	mem_release(term);
 	return rc;
 }
 
@@ -303,7 +393,7 @@ cleanup:
 static double bytes_per_px(const struct render_job *job)
 {
 	/* heights, and the tile's core buffer (at most the region) */
-	double common = 4.0 + (job->block_sink ? 4.0 : 0.0);
+	double common = 4.0 + (job->block_sink ? 4.0 * planes_of(job).n : 0.0);
 	if (!job->method->multiscale)
 		return common;
 	/* base, two live scales (2 channels, 3 with holes), sum, and the
@@ -311,7 +401,9 @@ static double bytes_per_px(const struct render_job *job)
 	 * reduce and upsample buffers and the coarser levels, about 3.5
 	 * planes in all (measured, on 2884^2 regions). */
 	double ch = job->holes ? 3 : 2;
-	return common + 4.0 * (3 * ch + 1 + 3.5);
+	struct planes pl = planes_of(job);
+	double sums = pl.lights + (pl.layers >= 0 ? 1 : 0); /* and the term */
+	return common + 4.0 * (3 * ch + sums + 3.5);
 }
 
 static int job_halo(const struct render_job *job)
@@ -347,7 +439,8 @@ void render_plan(const struct render_job *job, struct tiles *t)
 	 * one core); single-scale methods only stream. */
 	double sec = job->method->multiscale ? 5e-9 * (job->shade.b + 4) : 1e-9;
 	tiles_plan(job->w, job->h, ww, wh, job_halo(job), bytes_per_px(job),
-	           job->block_sink ? job->band_bytes : 4.0, mem, sec, t);
+	           job->block_sink ? job->band_bytes : 4.0 * planes_of(job).n, mem,
+	           sec, t);
 }
 
 int render_run(const struct render_job *job, render_sink sink, void *data,
@@ -368,7 +461,8 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	/* Cores go to a float band of whole rows, or one tile at a time to
 	 * the block sink. */
 	size_t bw = j.block_sink ? (size_t)t.tw : (size_t)ww;
-	float *band = mem_alloc(sizeof(float) * bw * (size_t)t.th);
+	size_t bplane = bw * (size_t)t.th;
+	float *band = mem_alloc(sizeof(float) * bplane * planes_of(&j).n);
 	if (!band || region_open(&r, &j, &t, j.holes) < 0)
 		goto cleanup;
 	struct progress pr = { progress, progress_data, 0, (double)t.nx * t.ny,
@@ -391,20 +485,20 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 			float *dst = j.block_sink ? band : band + (cx0 - wx);
 			int c = j.method->multiscale
 			      ? region_multiscale(&r, cx0 - r.g.x0, cy0 - r.g.y0, cw, ch,
-			                          dst, bw, &pr)
+			                          dst, bw, bplane, &pr)
 			      : region_single(&r, cx0 - r.g.x0, cy0 - r.g.y0, cw, ch,
-			                      dst, bw, &pr);
+			                      dst, bw, bplane, &pr);
 			if (c < 0)
 				goto cleanup;
 			if (j.block_sink && j.block_sink(data, cx0 - wx, cy0 - wy, cw, ch,
-			                                 band, bw) < 0)
+			                                 band, bw, bplane) < 0)
 				goto cleanup;
 			pr.tile++;
 			if (report(&pr, 0) < 0)
 				goto cleanup;
 		}
 		for (int y = 0; y < ch && !j.block_sink; y++)
-			if (sink(data, cy0 - wy + y, band + (size_t)y * ww) < 0)
+			if (sink(data, cy0 - wy + y, band + (size_t)y * ww, bplane) < 0)
 				goto cleanup;
 	}
 	rc = 0;

@@ -19,15 +19,16 @@
 typedef int (*render_reader)(void *data, int x0, int y0, int w, int h,
                              float *z, size_t stride);
 
-/* Receives row Y (0 = the window's first) of the window, NaN for nodata;
- * returns 0, or -1 to stop (with error_set()). */
-typedef int (*render_sink)(void *data, int y, const float *c);
+/* Receives row Y (0 = the window's first) of the window, NaN for nodata:
+ * plane K of the row (render_planes()) at C + K * PLANE; returns 0, or -1
+ * to stop (with error_set()). */
+typedef int (*render_sink)(void *data, int y, const float *c, size_t plane);
 
 /* Receives the W x H block at (X, Y) of the window (rows STRIDE floats
- * apart), tile by tile: left to right within a band of tiles, bands top to
- * bottom.  0 or -1. */
+ * apart, plane K at C + K * PLANE), tile by tile: left to right within a
+ * band of tiles, bands top to bottom.  0 or -1. */
 typedef int (*render_block_sink)(void *data, int x, int y, int w, int h,
-                                 const float *c, size_t stride);
+                                 const float *c, size_t stride, size_t plane);
 
 struct render_job {
 	int w, h;                  /* the raster */
@@ -37,6 +38,14 @@ struct render_job {
 	const struct smooth_method *smooth;
 	struct shade_params shade;
 	double sigma1;
+	/* What is delivered for each pixel, in planes, in this order: c lit by
+	 * SHADE; c' lit by SHADE2 when LIGHTS is 2 (same normals, another
+	 * light); the heights when HEIGHTS; then with LAYERS (multiscale
+	 * methods) each light's terms of eq. 5, k_b (n_b . l) then k_i c_i for
+	 * i = 0 .. b-1, whose sum gives c before its clamp. */
+	int lights;                /* 1 (or 0) or 2 */
+	struct shade_params shade2;
+	bool heights, layers;
 	/* Heights: the whole raster in memory (Z, row-major, NaN = nodata),
 	 * or READ when Z is NULL. */
 	const float *z;
@@ -55,6 +64,9 @@ struct render_job {
 	render_block_sink block_sink;
 	double band_bytes;
 };
+
+/* The number of planes delivered per pixel. */
+int render_planes(const struct render_job *job);
 
 /* The tiling a job will use (for --explain and the tests). */
 void render_plan(const struct render_job *job, struct tiles *t);

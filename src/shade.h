@@ -31,6 +31,10 @@ struct shade_method {
 	void (*finish)(const struct field *nb, size_t off, int w,
 	               const struct shade_params *p, const float *sum,
 	               float *c);
+	/* The base coat k_b (n_b . l) of row Y into OUT[0 .. W-1] (the
+	 * term finish adds to SUM; for --layers). */
+	void (*base)(const struct field *nb, size_t off, int w,
+	             const struct shade_params *p, float *out);
 };
 
 extern const struct shade_method shade_lambert, shade_cosine, shade_toon,

@@ -95,22 +95,35 @@ static void exaggerated_detail(const struct field *ni, const struct field *ni1,
 		             w, &pk, sum + off);
 }
 
+/* n_b . l at cell J, from the unnormalised m_b (0 at nodata). */
+static inline double base_dot(const struct field *nb, size_t j,
+                              const double *l)
+{
+	double z = nb->w ? nb->w[j] : 1.0;
+	double m2 = (double)nb->p[j] * nb->p[j] + (double)nb->q[j] * nb->q[j] +
+	            z * z;
+	return m2 > 0 ? (nb->p[j] * l[0] + nb->q[j] * l[1] + z * l[2]) / sqrt(m2)
+	              : 0.0;
+}
+
 static void exaggerated_finish(const struct field *nb, size_t off, int w,
                                const struct shade_params *p, const float *sum,
                                float *c)
 {
-	const double *l = p->l, kb = p->k[p->b];
+	const double kb = p->k[p->b];
 	for (int x = 0; x < w; x++) {
 		size_t j = off + (size_t)x;
-		double z = nb->w ? nb->w[j] : 1.0;
-		double m2 = (double)nb->p[j] * nb->p[j] +
-		            (double)nb->q[j] * nb->q[j] + z * z;
-		double base = m2 > 0 ? (nb->p[j] * l[0] + nb->q[j] * l[1] +
-		                        z * l[2]) / sqrt(m2)
-		                     : 0.0;
+		double base = base_dot(nb, j, p->l);
 		c[x] = (float)shade_clamp(0.5 + 0.5 * (kb * base + sum[j]), 0.0,
 		                          1.0);
 	}
+}
+
+static void exaggerated_base(const struct field *nb, size_t off, int w,
+                             const struct shade_params *p, float *out)
+{
+	for (int x = 0; x < w; x++)
+		out[x] = (float)(p->k[p->b] * base_dot(nb, off + (size_t)x, p->l));
 }
 
 const struct shade_method shade_exaggerated = {
@@ -119,4 +132,5 @@ const struct shade_method shade_exaggerated = {
 	.multiscale = true,
 	.detail = exaggerated_detail,
 	.finish = exaggerated_finish,
+	.base = exaggerated_base,
 };

@@ -1,6 +1,6 @@
 # Unit tests of the pure parts of the core (tests/unit_*.c).
 UNIT_TESTS = tests/unit_normals tests/unit_spacing tests/unit_shade \
-	tests/unit_render
+	tests/unit_render tests/unit_colormap tests/unit_exr tests/unit_compose
 TESTS += $(UNIT_TESTS)
 check_PROGRAMS += $(UNIT_TESTS)
 
@@ -12,3 +12,9 @@ tests_unit_shade_SOURCES = tests/unit_shade.c tests/unit.h
 tests_unit_shade_LDADD = $(CORE_LIBS)
 tests_unit_render_SOURCES = tests/unit_render.c tests/unit.h
 tests_unit_render_LDADD = $(CORE_LIBS)
+tests_unit_colormap_SOURCES = tests/unit_colormap.c tests/unit.h
+tests_unit_colormap_LDADD = $(CORE_LIBS)
+tests_unit_exr_SOURCES = tests/unit_exr.c tests/unit.h
+tests_unit_exr_LDADD = $(CORE_LIBS)
+tests_unit_compose_SOURCES = tests/unit_compose.c tests/unit.h
+tests_unit_compose_LDADD = $(CORE_LIBS)

@@ -55,7 +55,7 @@ struct collect {
 	int w, h, next, bad_order;
 };
 
-static int collect_row(void *data, int y, const float *c)
+static int collect_row(void *data, int y, const float *c, size_t plane)
 {
 	struct collect *s = data;
 	if (y != s->next++ || y < 0 || y >= s->h) {
@@ -640,7 +640,7 @@ static int count_progress(double done, const char *msg, void *data)
 	return 1;
 }
 
-static int failing_sink(void *data, int y, const float *c)
+static int failing_sink(void *data, int y, const float *c, size_t plane)
 {
 	(void)c;
 	int *rows = data;
@@ -695,8 +695,99 @@ static void case_contract(void)
 	free(dy);
 }
 
+/* All planes of a job, plane-major: PL planes of W x H. */
+struct collect_planes {
+	float *c;
+	int w, h, planes, next;
+};
+
+static int collect_all(void *data, int y, const float *c, size_t plane)
+{
+	struct collect_planes *s = data;
+	if (y != s->next++)
+		return -1;
+	for (int k = 0; k < s->planes; k++)
+		memcpy(s->c + ((size_t)k * s->h + y) * s->w, c + k * plane,
+		       sizeof(float) * (size_t)s->w);
+	return 0;
+}
+
+/* The planes of section 7 and --layers: a second light equal to the
+ * first gives c' = c bit for bit; a second light elsewhere gives what a
+ * render lit from there gives; the heights plane is the input (NaN at
+ * nodata); the layers add up to c before its clamp, and the base coat is
+ * k_b (n_b . l). */
+static void case_planes(void)
+{
+	enum { W = 29, H = 23 };
+	float z[W * H];
+	for (int y = 0; y < H; y++)
+		for (int x = 0; x < W; x++)
+			z[y * W + x] = (float)(40 * sin(0.31 * x) * cos(0.23 * y) +
+			                       3 * x + ((x * 7 + y * 3) % 5));
+	z[5 * W + 7] = NAN;
+	double *dx = constant_rows(H, 10), *dy = constant_rows(H, 10);
+	for (int mi = 0; mi < 4; mi++) {
+		CASE_BEGIN();
+		struct opts o = defaults(METHODS[mi]);
+		o.b = 4;
+		struct render_job job;
+		make_job(&o, z, W, H, dx, dy, &job);
+		float *one = render_sp(z, W, H, dx, dy, &o);
+		struct opts o2 = o;
+		o2.az = 45;
+		float *ne = render_sp(z, W, H, dx, dy, &o2);
+		job.lights = 2;
+		job.shade2 = job.shade;
+		shade_light(45, 45, job.shade2.l);
+		job.heights = true;
+		job.layers = true;
+		int multi = job.method->multiscale, np = render_planes(&job);
+		CHECK_INT(np, 3 + (multi ? 2 * 5 : 0));
+		struct collect_planes s = { malloc(sizeof(float) * W * H * np), W, H,
+		                            np, 0 };
+		CHECK_INT(render_run(&job, collect_all, &s, NULL, NULL), 0);
+		size_t n = (size_t)W * H;
+		int bad = 0;
+		for (size_t i = 0; one && ne && i < n && bad < 5; i++) {
+			float c = s.c[i], c2 = s.c[n + i], h = s.c[2 * n + i];
+			int same = (isnan(c) && isnan(one[i])) || c == one[i];
+			int same2 = (isnan(c2) && isnan(ne[i])) || c2 == ne[i];
+			int sameh = (isnan(h) && isnan(z[i])) || h == z[i];
+			if (!same || !same2 || !sameh) {
+				CHECK(0, "cell %zu: c %g (alone %g), c' %g (alone %g), z %g "
+				      "(input %g)", i, c, one[i], c2, ne[i], h, z[i]);
+				bad++;
+			}
+			for (int l = 0; multi && l < 2; l++) {
+				const float *lay = s.c + (3 + 5 * l) * n;
+				double sum = 0;
+				for (int k = 0; k < 5; k++)
+					sum += lay[k * n + i];
+				double want = l ? c2 : c;
+				double got = isnan(sum) ? NAN
+				           : shade_clamp(0.5 + 0.5 * sum, 0, 1);
+				if (!((isnan(got) && isnan(want)) || fabs(got - want) < 2e-6)) {
+					CHECK(0, "cell %zu light %d: layers give %g, c %g", i,
+					      l + 1, got, want);
+					bad++;
+				}
+			}
+		}
+		free(s.c);
+		free(one);
+		free(ne);
+		CASE_END("planes %s: c' with the second light equals a render lit "
+		         "from there, heights pass through%s", METHODS[mi],
+		         multi ? ", 1/2 + 1/2 (sum of layers) = c" : "");
+	}
+	free(dx);
+	free(dy);
+}
+
 int main(void)
 {
+	case_planes();
 	case_plane();
 	case_flat();
 	case_symmetry();

@@ -19,7 +19,7 @@ struct check {
 	int w;
 };
 
-static int sink(void *data, int y, const float *c)
+static int sink(void *data, int y, const float *c, size_t plane)
 {
 	const struct check *k = data;
 	for (int x = 0; x < k->w; x++) {
