@@ -57,6 +57,15 @@ bench: all $(check_PROGRAMS)
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale doc/pictures.sh
 
+# The CLI tests with exshade under valgrind's memcheck (slow: about
+# 20 times the plain run).  Build without --enable-asan first: the two
+# do not mix.
+check-valgrind: all $(check_PROGRAMS)
+	$(MAKE) $(AM_MAKEFLAGS) check TESTS="$(CLI_TESTS)" \
+		EXSHADE=$(abs_top_srcdir)/tests/valgrind-exshade
+.PHONY: check-valgrind
+EXTRA_DIST += tests/valgrind-exshade tests/valgrind.supp
+
 # Fuzzing (libFuzzer, clang): `make fuzz` builds the targets of tests/fuzz
 # with ASan and UBSan and runs each for FUZZ_SECONDS (seeds in
 # tests/fuzz/corpus, copied to a scratch corpus so the repository's stay

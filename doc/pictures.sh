@@ -1,6 +1,6 @@
 #!/bin/sh
 # Regenerate the README's pictures: gdaldem hillshade beside exshade on the
-# same DEM.  Needs a built exshade, gdal-bin and ImageMagick; uses the real
+# same DEM, and the colour outputs.  Needs a built exshade, gdal-bin and ImageMagick; uses the real
 # DEMs of ../shared/data when present, the shipped sample otherwise.
 set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,3 +15,13 @@ for f in gdaldem exshade; do
 done
 convert "$tmp/gdaldem.png" "$tmp/exshade.png" +append "$top/doc/gdaldem-vs-exshade.png"
 echo "wrote doc/gdaldem-vs-exshade.png from $dem"
+
+# Colour: two lights (north-west, north-east) through a 2D colour map, and
+# a hypsometric tint blended by soft light (the commands in the README).
+"$top/exshade" -q --colormap2d duotone -az 315 -az2 45 "$dem" "$tmp/duotone.tif"
+"$top/exshade" -q --tint "$top/doc/tint-jacksboro.txt" --blend soft "$dem" "$tmp/tint.tif"
+for f in duotone tint; do
+	gdal_translate -q -of PNG "$tmp/$f.tif" "$tmp/$f.png"
+done
+convert "$tmp/duotone.png" "$tmp/tint.png" +append "$top/doc/colour.png"
+echo "wrote doc/colour.png from $dem"

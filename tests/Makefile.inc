@@ -5,7 +5,8 @@
 TESTS =
 check_PROGRAMS =
 AM_TESTS_ENVIRONMENT = \
-	EXSHADE=$(abs_top_builddir)/exshade; export EXSHADE; \
+	EXSHADE=$${EXSHADE:-$(abs_top_builddir)/exshade}; export EXSHADE; \
+	EXSHADE_REAL=$(abs_top_builddir)/exshade; export EXSHADE_REAL; \
 	TOOLS=$(abs_top_builddir)/tests; export TOOLS; \
 	SRCDIR=$(abs_top_srcdir); export SRCDIR; \
 	SAMPLES=$(abs_top_builddir)/samples; export SAMPLES; \

@@ -1,9 +1,11 @@
 /* fuzz_render - libFuzzer target for the shading core: the input's first
  * 16 bytes choose a small raster's size, the method, the smoothing and the
- * parameters (gain, scales, sigma, power, light, z factor); the rest are
+ * parameters (gain, scales, sigma, power, light, z factor, a second
+ * light, the heights and layer planes); the rest are
  * its heights as raw floats (NaN, Inf and huge values included).  Every
- * output must be NaN exactly where the height is not finite, and in
- * [0, 1] everywhere else; anything else aborts. */
+ * plane must be NaN exactly where the height is not finite; shading in
+ * [0, 1], the heights as given and the layers finite everywhere else;
+ * anything else aborts. */
 #include <math.h>
 #include <stdio.h>
 #include <stdint.h>
@@ -16,18 +18,30 @@
 
 struct check {
 	const float *z;
-	int w;
+	int w, lights, heights, planes;
 };
 
+/* Shaded planes in [0, 1], the heights plane the input, the layers
+ * finite: all NaN exactly at holes. */
 static int sink(void *data, int y, const float *c, size_t plane)
 {
 	const struct check *k = data;
-	for (int x = 0; x < k->w; x++) {
-		int hole = !isfinite(k->z[(size_t)y * k->w + x]);
-		if (hole != isnan(c[x]) || (!hole && !(c[x] >= 0 && c[x] <= 1))) {
-			fprintf(stderr, "cell %d,%d: height %g, shaded %g\n", x, y,
-			        k->z[(size_t)y * k->w + x], c[x]);
-			abort();
+	for (int p = 0; p < k->planes; p++) {
+		const float *v = c + p * plane;
+		for (int x = 0; x < k->w; x++) {
+			float z = k->z[(size_t)y * k->w + x];
+			int hole = !isfinite(z), ok;
+			if (p < k->lights)
+				ok = hole ? isnan(v[x]) : v[x] >= 0 && v[x] <= 1;
+			else if (p == k->lights && k->heights)
+				ok = hole ? isnan(v[x]) : v[x] == z;
+			else
+				ok = hole ? isnan(v[x]) : isfinite(v[x]);
+			if (!ok) {
+				fprintf(stderr, "cell %d,%d plane %d: height %g, value %g\n",
+				        x, y, p, z, v[x]);
+				abort();
+			}
 		}
 	}
 	return 0;
@@ -46,6 +60,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t size)
 	double az = d[8] * 360.0 / 256, alt = d[9] * 90.0 / 255;
 	double zf = d[10] ? d[10] / 16.0 : 1e-3, contrast = d[11] / 64.0;
 	double mem = (d[12] & 1) ? 16.0 * 1024 : 0; /* tiny: many tiles */
+	int lights = (d[12] & 2) ? 2 : 1, heights = !!(d[12] & 4),
+	    layers = !!(d[12] & 8);
+	double az2 = d[13] * 360.0 / 256;
 	d += 16;
 	size -= 16;
 	size_t n = (size_t)w * h;
@@ -68,14 +85,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t size)
 	struct render_job job = {
 		.w = w, .h = h, .dx = dx, .dy = dy, .zfactor = zf, .method = m,
 		.smooth = sm, .sigma1 = sigma1, .z = zin,
-		.mem_limit = mem,
+		.mem_limit = mem, .lights = lights, .heights = heights,
+		.layers = layers,
 	};
 	shade_light(az, alt, job.shade.l);
 	job.shade.a = a;
 	job.shade.eps = 1e-3;
 	job.shade.b = b;
 	plan_weights(b, sigma1, power, contrast, job.shade.k);
-	struct check k = { z, w };
+	job.shade2 = job.shade;
+	shade_light(az2, alt, job.shade2.l);
+	struct check k = { z, w, lights, heights, render_planes(&job) };
 	if (render_run(&job, sink, &k, NULL, NULL) < 0)
 		abort();            /* in memory, nothing may fail */
 	free(zin);
