@@ -1,20 +1,24 @@
-/* smooth_recursive.c - O(1) per pixel: a third-order recursive Gaussian
- * (van Vliet, Young and Verbeek 1998: one real and two complex poles,
- * optimised for sigma = 2 and scaled as d^(1/q), with q chosen so that the
- * filter's variance is exactly sigma^2), run forward then backward along x
- * and then y, in double precision (in float the filter breaks down at large
- * sigma: its poles approach 1).  Its impulse response is within about 1 %
- * of the Gaussian's peak for sigma >= 4 and 2-4 % below; so scales under
- * 3 pixels, whose exact kernels have at most 25 taps, use those instead.
+/* smooth_recursive.c - O(1) per pixel: Deriche's fourth-order recursive
+ * Gaussian (Deriche 1993), a causal and an anticausal part, each a sum of
+ * two pairs of complex-conjugate exponentials, run as first-order complex
+ * recursions in double precision (in float these filters break down at
+ * large sigma: their poles approach 1), along x and then y.  With sigma
+ * scaled into the coefficients its impulse response is within about
+ * 1e-4 of the Gaussian's peak at every sigma (Getreuer 2013, "A Survey of
+ * Gaussian Convolution Algorithms", IPOL); it is normalised to unit DC
+ * gain.  Scales under 3 pixels, whose exact kernels have at most 25 taps,
+ * use those instead.
  *
  * Borders: each line is extended by half-sample reflection, repeated when
  * the line is short, by 6 sigma + 16 samples each side before filtering,
- * so the recursion's start-up transient has died out by the time it
- * reaches the raster.  A recursive filter's reach is infinite; blocks
- * anchored to the raster (blur_plane) make it finite, so that tiles agree
- * with the whole render bit for bit. */
+ * and each recursion starts in the steady state of its first sample, so
+ * the start-up transient has died out by the time it reaches the raster.
+ * A recursive filter's reach is infinite; blocks anchored to the raster
+ * (blur_plane) make it finite, so that tiles agree with the whole render
+ * bit for bit. */
 #include <complex.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "exshade.h"
@@ -25,73 +29,66 @@
 #define EXACT_BELOW 3.0      /* sigma (px) under which the kernel is used */
 #define STRIP 128            /* columns filtered together along y */
 
-struct yvv {
-	double B, b1, b2, b3;    /* w[n] = B x[n] + b1 w[n-1] + b2 w[n-2] + b3 w[n-3] */
+/* h(n) = sum_k Re(alpha_k z_k^|n|) over two poles z_k (and, through Re,
+ * their conjugates), for all n: the causal part takes n >= 0, the
+ * anticausal n >= 1. */
+struct deriche {
+	double complex z[2], alpha[2];
 	int pad;
 };
 
-/* Variance of the symmetric (forward + backward) filter with poles D. */
-static double pole_variance(const double complex d[3])
+static struct deriche deriche_coefficients(double sigma)
 {
-	double complex v = 0;
-	for (int i = 0; i < 3; i++)
-		v += 2.0 * d[i] / ((d[i] - 1.0) * (d[i] - 1.0));
-	return creal(v);
+	/* Deriche's fit of the unit Gaussian: (a0 cos w0 t + a1 sin w0 t)
+	 * e^(-b0 t) + (c0 cos w1 t + c1 sin w1 t) e^(-b1 t), t = n / sigma;
+	 * a cos + b sin = Re((a - i b) e^(i w t)). */
+	static const double a0 = 1.6800, a1 = 3.7350, b0 = 1.7830, w0 = 0.6318,
+	                    c0 = -0.6803, c1 = -0.2598, b1 = 1.7230, w1 = 1.9970;
+	struct deriche d;
+	d.z[0] = cexp((-b0 + w0 * I) / sigma);
+	d.z[1] = cexp((-b1 + w1 * I) / sigma);
+	d.alpha[0] = a0 - a1 * I;
+	d.alpha[1] = c0 - c1 * I;
+	/* DC gain h(0) + 2 sum_{n>=1} h(n) = sum Re(alpha (1 + z) / (1 - z)). */
+	double gain = 0;
+	for (int k = 0; k < 2; k++)
+		gain += creal(d.alpha[k] * (1.0 + d.z[k]) / (1.0 - d.z[k]));
+	for (int k = 0; k < 2; k++)
+		d.alpha[k] /= gain;
+	d.pad = (int)ceil(6.0 * sigma) + 16;
+	return d;
 }
 
-static struct yvv yvv_coefficients(double sigma)
+/* The filter over N values of V, in place, each a vector of M doubles (M =
+ * 1 for a row, STRIP columns along y); CAUSAL holds N x M doubles. */
+static void deriche_run(double *v, double *causal, int n, int m,
+                        const struct deriche *c)
 {
-	static const double complex d2[3] = { 1.41650 + 1.00829 * I,
-	                                      1.41650 - 1.00829 * I, 1.86543 };
-	double complex d[3];
-	double q = sigma / 2.0;
-	/* Variance grows about as q^2: a few fixed-point steps match it. */
-	for (int it = 0; it < 40; it++) {
-		for (int i = 0; i < 3; i++)
-			d[i] = cpow(d2[i], 1.0 / q);
-		double v = pole_variance(d);
-		double nq = q * sqrt(sigma * sigma / v);
-		if (fabs(nq - q) < 1e-12 * q)
-			break;
-		q = nq;
-	}
-	for (int i = 0; i < 3; i++)
-		d[i] = cpow(d2[i], 1.0 / q);
-	double p = creal(d[0] * d[1] * d[2]);
-	double s2 = creal(d[0] * d[1] + d[0] * d[2] + d[1] * d[2]);
-	double s1 = creal(d[0] + d[1] + d[2]);
-	struct yvv c;
-	c.b1 = s2 / p;
-	c.b2 = -s1 / p;
-	c.b3 = 1.0 / p;
-	c.B = 1.0 - (c.b1 + c.b2 + c.b3);
-	c.pad = (int)ceil(6.0 * sigma) + 16;
-	return c;
-}
-
-/* Forward then backward recursion over N values of V, in place, each a
- * vector of M doubles (M = 1 for a row, STRIP columns along y). */
-static void yvv_run(double *v, int n, int m, const struct yvv *c)
-{
+	const double complex z0 = c->z[0], z1 = c->z[1], a0 = c->alpha[0],
+	                     a1 = c->alpha[1];
 	for (int j = 0; j < m; j++) {
-		double w1 = v[j], w2 = v[j], w3 = v[j];
+		/* u_k[i] = x[i] + z_k u_k[i-1]; causal[i] = Re sum alpha_k u_k[i],
+		 * from the steady state of a constant x[0]. */
+		double x0 = v[j];
+		double complex u0 = x0 / (1.0 - z0), u1 = x0 / (1.0 - z1);
 		for (int i = 0; i < n; i++) {
-			double *x = v + (size_t)i * m + j;
-			double w = c->B * *x + c->b1 * w1 + c->b2 * w2 + c->b3 * w3;
-			*x = w;
-			w3 = w2;
-			w2 = w1;
-			w1 = w;
+			double x = v[(size_t)i * m + j];
+			u0 = x + z0 * u0;
+			u1 = x + z1 * u1;
+			causal[(size_t)i * m + j] = creal(a0 * u0 + a1 * u1);
 		}
-		double *last = v + (size_t)(n - 1) * m + j;
-		w1 = w2 = w3 = *last;
+		/* s_k[i] = x[i+1] + z_k s_k[i+1]; the anticausal part is
+		 * Re sum alpha_k z_k s_k[i]. */
+		double xn = v[(size_t)(n - 1) * m + j];
+		double complex s0 = xn / (1.0 - z0), s1 = xn / (1.0 - z1);
+		double next = xn;
 		for (int i = n - 1; i >= 0; i--) {
 			double *x = v + (size_t)i * m + j;
-			double w = c->B * *x + c->b1 * w1 + c->b2 * w2 + c->b3 * w3;
-			*x = w;
-			w3 = w2;
-			w2 = w1;
-			w1 = w;
+			s0 = next + z0 * s0;
+			s1 = next + z1 * s1;
+			next = *x;
+			*x = causal[(size_t)i * m + j] +
+			     creal(a0 * z0 * s0 + a1 * z1 * s1);
 		}
 	}
 }
@@ -107,13 +104,14 @@ static int floor_div(int a, int b)
  * region.  That costs 3 recursions per sample, and makes tiles agree with
  * the whole render bit for bit. */
 static int blur_plane(const float *in, float *out, float *tmp,
-                      const struct grid *g, const struct yvv *c)
+                      const struct grid *g, const struct deriche *c)
 {
 	int failed = 0, p = c->pad, B = c->pad, len = B + 2 * p, w = g->w,
 	    h = g->h;
 #pragma omp parallel
 	{
-		double *line = malloc(sizeof(double) * (size_t)len * STRIP);
+		double *line = malloc(sizeof(double) * (size_t)len * STRIP * 2);
+		double *causal = line ? line + (size_t)len * STRIP : NULL;
 		if (!line) {
 #pragma omp atomic write
 			failed = 1;
@@ -130,7 +128,7 @@ static int blur_plane(const float *in, float *out, float *tmp,
 				for (int i = 0; i < len; i++)
 					line[i] = r[grid_index(start + i - g->x0, g->x0, w,
 					                       g->raster_w)];
-				yvv_run(line, len, 1, c);
+				deriche_run(line, causal, len, 1, c);
 				int a = k * B > g->x0 ? k * B : g->x0;
 				int e = (k + 1) * B < g->x0 + w ? (k + 1) * B : g->x0 + w;
 				for (int x = a; x < e; x++)
@@ -152,7 +150,7 @@ static int blur_plane(const float *in, float *out, float *tmp,
 					for (int j = 0; j < m; j++)
 						d[j] = r[j];
 				}
-				yvv_run(line, len, m, c);
+				deriche_run(line, causal, len, m, c);
 				int a = k * B > g->y0 ? k * B : g->y0;
 				int e = (k + 1) * B < g->y0 + h ? (k + 1) * B : g->y0 + h;
 				for (int y = a; y < e; y++) {
@@ -215,7 +213,7 @@ static int recursive_scale(void *state, const struct field *base,
 	struct recursive *s = state;
 	if (recursive_exact(sigma, s->g.raster_w, s->g.raster_h))
 		return smooth_exact_field(base, sigma, &s->g, need, out);
-	struct yvv c = yvv_coefficients(sigma);
+	struct deriche c = deriche_coefficients(sigma);
 	int rc = blur_plane(base->p, out->p, s->tmp, &s->g, &c);
 	if (rc == 0)
 		rc = blur_plane(base->q, out->q, s->tmp, &s->g, &c);
@@ -250,13 +248,26 @@ static double recursive_cost(double sigma)
 	return 1.0;
 }
 
+static void recursive_describe(double sigma, int rw, int rh, char *buf,
+                               size_t n)
+{
+	if (sigma < EXACT_BELOW)
+		snprintf(buf, n, "exact kernel (sigma under %g px)", EXACT_BELOW);
+	else if (recursive_exact(sigma, rw, rh))
+		snprintf(buf, n, "exact kernel (the recursion would be longer than "
+		         "twice the raster)");
+	else
+		snprintf(buf, n, "recursive, blocks of %d px", (int)ceil(6.0 * sigma) + 16);
+}
+
 const struct smooth_method smooth_recursive = {
 	.name = "recursive",
-	.summary = "third-order recursive Gaussian (van Vliet-Young-Verbeek) in "
-	           "double, O(1) per pixel; exact kernel below 3 px",
+	.summary = "fourth-order recursive Gaussian (Deriche) in double, O(1) "
+	           "per pixel; exact kernel below 3 px",
 	.start = recursive_start,
 	.scale = recursive_scale,
 	.stop = recursive_stop,
 	.cost = recursive_cost,
 	.halo = recursive_halo,
+	.describe = recursive_describe,
 };

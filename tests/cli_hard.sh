@@ -180,22 +180,30 @@ run "--sigma larger than the raster" --sigma 200 -n 4 "$WORK/bumps.tif"
 run "-z 1e6" -z 1e6 "$WORK/bumps.tif"
 run "-alt 0" -alt 0 "$WORK/bumps.tif"
 
-# --- the pyramid agrees with exact on these cases (bounds of the
+# --- the fast smoothings agree with exact on these cases (bounds of the
 # fast-smoothing issue: 99.9 % within 1 level, none beyond 3).  Not on the
 # 1e6 m spike: there one cell's slope outweighs its whole neighbourhood by
 # 10^4, so the smoothed normals far away depend on the kernels' tails,
-# where any approximation differs from the truncated Gaussian.  The
-# recursive filter's 1-2 % kernel error misses these bounds on rough
-# ground (see the man page); only its sanity is asserted.
+# where any approximation differs from the truncated Gaussian.
 for dem in bumps cliff checker dome; do
 	"$EXSHADE" -q --smooth exact -n 6 "$WORK/$dem.tif" "$WORK/ex.tif"
-	"$EXSHADE" -q --smooth pyramid -n 6 "$WORK/$dem.tif" "$WORK/sm.tif"
-	check "$dem: --smooth pyramid within 3 levels of exact, 99.9 % within 1" \
-		"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
-	run "$dem: --smooth recursive" --smooth recursive -n 6 "$WORK/$dem.tif"
+	for sm in pyramid recursive; do
+		"$EXSHADE" -q --smooth $sm -n 6 "$WORK/$dem.tif" "$WORK/sm.tif"
+		check "$dem: --smooth $sm within 3 levels of exact, 99.9 % within 1" \
+			"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
+	done
 done
-# recursive filters at sigma = 128 .. 256 (and the fold beyond the raster)
-"$TOOLS/../samples/make-sample" fractal "$WORK/f.tif" 700
-run "recursive at sigma 128 .. 256" --smooth recursive --sigma 128 -n 3 "$WORK/f.tif"
+# recursive filters at sigma = 128, 181 and 256 against exact (and the
+# fold beyond the raster); on 800 x 800 these are still recursive (a
+# recursion longer than twice the raster falls back to exact)
+"$TOOLS/../samples/make-sample" fractal "$WORK/f.tif" 800
+for s in "128 -n 2" "256 -n 1"; do
+	"$EXSHADE" -q --smooth exact --sigma $s "$WORK/f.tif" "$WORK/ex.tif"
+	"$EXSHADE" -q --smooth recursive --sigma $s "$WORK/f.tif" "$WORK/sm.tif"
+	"$EXSHADE" --explain --smooth recursive --sigma $s "$WORK/f.tif" | grep -Eq '^ +[0-9]+  exact' &&
+		bad "recursive --sigma $s: planned as exact" ||
+	check "recursive at --sigma $s within the bounds of exact" \
+		"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
+done
 run "recursive at sigma 1e4, beyond the raster" --smooth recursive --sigma 1e4 -n 2 "$WORK/f.tif"
 finish
