@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "colours.h"
 #include "exshade.h"
@@ -41,6 +42,11 @@ static struct colormap *load_1d(const char *arg, double gamma)
 {
 	if (is_builtin(colormap_builtin, arg))
 		return colormap_builtin(arg, gamma);
+	if (access(arg, F_OK) != 0) {
+		error_set("--colormap %s: no such file, nor a built-in map (gray, "
+		          "gamma, gooch)", arg);
+		return NULL;
+	}
 	return colormap_read(arg, true, 0.0, 1.0);
 }
 
@@ -49,6 +55,11 @@ static struct colormap2d *load_2d(const char *arg)
 	struct colormap2d *m = colormap2d_builtin(arg);
 	if (m)
 		return m;
+	if (access(arg, F_OK) != 0) {
+		error_set("--colormap2d %s: no such file, nor a built-in map "
+		          "(duotone, gray2d)", arg);
+		return NULL;
+	}
 	return colormap2d_read(arg);
 }
 

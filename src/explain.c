@@ -80,6 +80,11 @@ void explain_print(const struct options *o, const struct dem *d,
 			                : "base coat n_b . l");
 		printf("  scale  smoothed how\n");
 		for (int i = 1; i <= p->b; i++) {
+			if (!render_scale_needed(p, i)) {
+				printf("  %5d  skipped: the terms that use it have no weight\n",
+				       i);
+				continue;
+			}
 			if (job->smooth->describe)
 				job->smooth->describe(plan_sigma(i, job->sigma1), d->width,
 				                      d->height, buf, sizeof buf);
@@ -94,15 +99,37 @@ void explain_print(const struct options *o, const struct dem *d,
 	int lights = job->lights == 2 ? 2 : 1;
 	printf("passes     slopes (Horn) once\n");
 	if (job->method->multiscale) {
-		printf("           smoothing: %d scales, once%s\n", job->shade.b,
+		int scales = 0, terms = 0;
+		for (int i = 1; i <= job->shade.b; i++) {
+			scales += render_scale_needed(&job->shade, i);
+			terms += job->shade.k[i - 1] != 0;
+		}
+		printf("           smoothing: %d scales, once%s\n", scales,
 		       lights == 2 ? " (shared by both lights)" : "");
 		for (int i = 1; i <= lights; i++)
 			printf("           shading light %d: %d detail terms and the "
-			       "base coat%s\n", i, job->shade.b,
+			       "base coat%s\n", i, terms,
 			       job->layers ? ", each kept as a layer" : "");
 	} else {
 		for (int i = 1; i <= lights; i++)
 			printf("           shading light %d: %s\n", i, job->method->name);
+	}
+	if (job->principal > 0 && job->method->multiscale)
+		printf("           principal directions: curvature of each n_{i+1}, "
+		       "light nudged with s = %g sigma_i^2 (ground units)\n",
+		       job->principal);
+	if (job->attention) {
+		struct attention a = *job->attention;
+		double sigma[XS_MAX_SCALES + 1];
+		for (int i = 0; i <= job->shade.b; i++)
+			sigma[i] = plan_sigma(i, job->sigma1);
+		attention_prepare(&a, sigma, job->shade.b);
+		printf("           attention: focus %.10g,%.10g (pixel %.2f, %.2f), "
+		       "%s distances; band radii", o->focus[0], o->focus[1], a.fx,
+		       a.fy, a.geographic ? "great-circle" : "planar");
+		for (int i = 0; i + 1 < job->shade.b; i++)
+			printf(" %.6g", a.R[i]);
+		printf(", band %d kept\n", job->shade.b - 1);
 	}
 	if (k->map2d)
 		printf("           colour: 2D map %s of (c, c')\n", o->colormap2d);

@@ -165,6 +165,26 @@ static void make_job(const struct options *o, struct dem *d,
 	shade_light(o->azimuth2, o->altitude, job->shade2.l);
 	job->heights = o->tint != NULL;
 	job->layers = o->layers;
+	job->principal = o->principal;
+}
+
+/* Attention (--focus): the focus in raster pixels, and how distances are
+ * measured (attention.h). */
+static void make_attention(const struct options *o, const struct dem *d,
+                           const struct spacing *sp, struct attention *a)
+{
+	memset(a, 0, sizeof *a);
+	const double *gt = d->gt;
+	a->fx = (o->focus[0] - gt[0]) / gt[1];
+	a->fy = (o->focus[1] - gt[3]) / gt[5];
+	a->geographic = sp->kind == SPACING_GEOGRAPHIC;
+	memcpy(a->gt, gt, sizeof a->gt);
+	a->sphere = sp->a * (1.0 - sp->f / 3.0);
+	a->dx = sp->dx[0];
+	a->dy = sp->dy[0];
+	double side = d->width < d->height ? d->width * sp->dx[d->height / 2]
+	                                   : d->height * sp->dy[d->height / 2];
+	a->radius = o->focus_radius > 0 ? o->focus_radius : side / 4;
 }
 
 /* The composer of the job's planes (compose.h), for the maps in C. */
@@ -338,6 +358,11 @@ static int run(const struct options *o)
 		msg_warning("%s has no CRS: pixel units are taken as height units "
 		            "(give -s to set the scale)", o->input);
 	make_job(o, d, sp, win, &job);
+	struct attention attention;
+	if (o->has_focus) {
+		make_attention(o, d, sp, &attention);
+		job.attention = &attention;
+	}
 	if (colours_load(o, d, &colours) < 0)
 		goto fail;
 	make_compose(o, &job, &colours, &compose);

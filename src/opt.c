@@ -26,7 +26,7 @@ enum {
 	O_AZ = 256, O_ALT, O_SIGMA, O_CONTRAST, O_OF, O_CO, O_OT, O_EXPLAIN,
 	O_VERSION, O_SMOOTH, O_MEMLIMIT, O_SRCWIN, O_PROJWIN,
 	O_AZ2, O_COLORMAP, O_GAMMA, O_COLORMAP2D, O_TINT, O_BLEND, O_ALPHA,
-	O_LAYERS,
+	O_LAYERS, O_FOCUS, O_FOCUS_RADIUS, O_PRINCIPAL,
 };
 
 /* One table: getopt's names, the help text and the man page's order. */
@@ -41,7 +41,8 @@ struct opt_entry {
 
 static const struct opt_entry table[] = {
 	{ "Shading", "-m, --method", "NAME",
-	  "exaggerated (default), toon, cosine or lambert",
+	  "exaggerated (default), toon, cosine, lambert, multidirectional, "
+	  "combined or igor",
 	  { "method" }, O_METHOD },
 	{ NULL, "-az, --azimuth", "DEG",
 	  "light azimuth, clockwise from north (default 315)",
@@ -66,6 +67,15 @@ static const struct opt_entry table[] = {
 	{ NULL, "--smooth", "NAME",
 	  "how the smoothed normals are computed: pyramid (default), exact or recursive",
 	  { "smooth" }, O_SMOOTH },
+	{ NULL, "--principal", "S",
+	  "nudge each band's light toward the principal direction, strength "
+	  "S sigma_i^2, >= 0 (default 0: off)", { "principal" }, O_PRINCIPAL },
+	{ NULL, "--focus", "X,Y",
+	  "attention: detail falls off away from this point (input CRS)",
+	  { "focus" }, O_FOCUS },
+	{ NULL, "--focus-radius", "R",
+	  "ground distance where the finest detail is gone (default: a "
+	  "quarter of the smaller side)", { "focus-radius" }, O_FOCUS_RADIUS },
 	{ "Colour", "--colormap", "NAME|FILE",
 	  "colour map of the shading: gray, gamma, gooch, or a gdaldem "
 	  "color-relief file of levels 0..1", { "colormap" }, O_COLORMAP },
@@ -250,7 +260,7 @@ static int take(int id, const char *arg, struct options *o)
 	case O_METHOD:
 		if (!shade_find(arg)) {
 			error_set("-m: unknown method '%s' (exaggerated, toon, cosine, "
-			          "lambert)", arg);
+			          "lambert, multidirectional, combined, igor)", arg);
 			return -1;
 		}
 		o->method = arg;
@@ -387,6 +397,30 @@ static int take(int id, const char *arg, struct options *o)
 	case O_ALPHA:
 		o->alpha = true;
 		return 0;
+	case O_FOCUS: {
+		const char *comma = strchr(arg, ',');
+		char x[256];
+		if (!comma || (size_t)(comma - arg) >= sizeof x) {
+			error_set("--focus: '%s' is not X,Y", arg);
+			return -1;
+		}
+		snprintf(x, sizeof x, "%.*s", (int)(comma - arg), arg);
+		if (opt_number("--focus", x, -BIG, BIG, &o->focus[0]) < 0 ||
+		    opt_number("--focus", comma + 1, -BIG, BIG, &o->focus[1]) < 0)
+			return -1;
+		o->has_focus = true;
+		return 0;
+	}
+	case O_PRINCIPAL:
+		return opt_number("--principal", arg, 0, 1e6, &o->principal);
+	case O_FOCUS_RADIUS:
+		if (opt_number("--focus-radius", arg, 0, BIG, &o->focus_radius) < 0)
+			return -1;
+		if (o->focus_radius <= 0) {
+			error_set("--focus-radius: must be greater than 0");
+			return -1;
+		}
+		return 0;
 	case O_LAYERS:
 		o->layers = true;
 		return 0;
@@ -444,6 +478,21 @@ static int check_combinations(const struct options *o)
 	bool exr = strcasecmp(o->format, "EXR") == 0;
 	if (exr && o->has_type && o->type != GDT_Float32) {
 		error_set("-of EXR: EXR output is Float32 (drop -ot)");
+		return -1;
+	}
+	if (o->focus_radius > 0 && !o->has_focus) {
+		error_set("--focus-radius: needs --focus");
+		return -1;
+	}
+	if (o->principal > 0 && !shade_find(o->method)->multiscale) {
+		error_set("--principal: -m %s has no bands to light; the "
+		          "adjustment needs a multiscale method (exaggerated)",
+		          o->method);
+		return -1;
+	}
+	if (o->has_focus && !shade_find(o->method)->multiscale) {
+		error_set("--focus: -m %s has no detail bands to fade; attention "
+		          "needs a multiscale method (exaggerated)", o->method);
 		return -1;
 	}
 	if (o->layers) {

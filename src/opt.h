@@ -24,6 +24,11 @@ struct options {
 	int blend;                  /* enum compose_blend */
 	bool has_blend;
 	bool alpha, layers;
+	double principal;           /* --principal S; 0: off */
+	/* attention */
+	bool has_focus;
+	double focus[2];            /* map coordinates of the input CRS */
+	double focus_radius;        /* ground units; 0: default */
 	bool has_type;              /* -ot given */
 	const char *format;
 	char **create_options;      /* CSL list, owned */

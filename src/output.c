@@ -132,6 +132,21 @@ static char **creation_options(const struct output *o)
 	return opts;
 }
 
+/* The EXR writer's messages name the file it writes, the temporary:
+ * say OUTPUT instead. */
+static void exr_name_output(const struct output *o)
+{
+	const char *m = error_message();
+	size_t n = strlen(o->tmp);
+	if (strncmp(m, o->tmp, n) != 0)
+		return;
+	char *copy = strdup(m + n);
+	if (copy) {
+		error_set("%s%s", o->spec.path, copy);
+		free(copy);
+	}
+}
+
 /* EXR: creation options are COMPRESS=NAME only. */
 static int exr_open(struct output *o)
 {
@@ -148,6 +163,20 @@ static int exr_open(struct output *o)
 			return -1;
 		}
 		compression = v;
+	}
+	static const char *const ok[] = { "none", "rle", "zips", "zip", "piz",
+	                                  "pxr24", "b44", "b44a", NULL };
+	bool known = !compression;
+	for (int i = 0; ok[i] && !known; i++)
+		known = EQUAL(compression, ok[i]);
+	if (!known) {
+		if (EQUAL(compression, "dwaa") || EQUAL(compression, "dwab"))
+			error_set("-co COMPRESS=%s: OpenEXR's C core (3.1) has no DWA "
+			          "encoder; use zip, piz or another", compression);
+		else
+			error_set("-co COMPRESS=%s: not an EXR compression (none, rle, "
+			          "zips, zip, piz, pxr24, b44, b44a)", compression);
+		return -1;
 	}
 	const char *names[64], *attr_names[32], *attr_values[32];
 	char *keys[32] = { 0 };
@@ -177,7 +206,23 @@ static int exr_open(struct output *o)
 	o->exr = exr_writer_open(&es);
 	for (int i = 0; i < nattrs; i++)
 		CPLFree(keys[i]);
+	if (!o->exr)
+		exr_name_output(o);
 	return o->exr ? 0 : -1;
+}
+
+/* Whether DRV lists TYPE among the data types it creates (a driver that
+ * lists none is trusted). */
+static bool type_supported(GDALDriverH drv, GDALDataType type)
+{
+	const char *types = GDALGetMetadataItem(drv, GDAL_DMD_CREATIONDATATYPES,
+	                                        NULL);
+	if (!types || !*types)
+		return true;
+	char **list = CSLTokenizeString(types);
+	bool ok = CSLFindString(list, GDALGetDataTypeName(type)) >= 0;
+	CSLDestroy(list);
+	return ok;
 }
 
 struct output *output_open(const struct output_spec *spec)
@@ -200,6 +245,13 @@ struct output *output_open(const struct output_spec *spec)
 	if (exr && o->to_stdout) {
 		error_set("EXR cannot be written to standard output (its chunk "
 		          "table is written last); name an OUTPUT file");
+		goto fail;
+	}
+	if (!exr && !type_supported(drv, spec->type)) {
+		error_set("-of %s cannot hold %s data (it writes %s); choose "
+		          "another -ot or -of", spec->format,
+		          GDALGetDataTypeName(spec->type),
+		          GDALGetMetadataItem(drv, GDAL_DMD_CREATIONDATATYPES, NULL));
 		goto fail;
 	}
 	o->via_copy = !exr && (o->to_stdout ||
@@ -293,7 +345,10 @@ static int write_rows(struct output *o, int y, int h, void *data)
 		const float *planes[64];
 		for (int k = 0; k < nb; k++)
 			planes[k] = (const float *)data + (size_t)k * plane;
-		return exr_writer_rows(o->exr, y, h, planes, (size_t)w);
+		int rc = exr_writer_rows(o->exr, y, h, planes, (size_t)w);
+		if (rc < 0)
+			exr_name_output(o);
+		return rc;
 	}
 	CPLErrorReset();
 	if (GDALDatasetRasterIO(o->ds, GF_Write, 0, y, w, h, data, w, h,
@@ -379,8 +434,10 @@ static int exr_commit(struct output *o)
 {
 	struct exr_writer *w = o->exr;
 	o->exr = NULL;
-	if (exr_writer_close(w) < 0)
+	if (exr_writer_close(w) < 0) {
+		exr_name_output(o);
 		return -1;
+	}
 	if (rename(o->tmp, o->spec.path) != 0) {
 		error_set("%s: cannot rename %s onto it: %s", o->spec.path, o->tmp,
 		          strerror(errno));

@@ -16,6 +16,7 @@
 #include "mem.h"
 #include "normals.h"
 #include "plan.h"
+#include "principal.h"
 #include "render.h"
 
 /* One region being rendered. */
@@ -281,6 +282,57 @@ static int base_field(const struct region *r, struct field *base)
 	return failed ? -1 : 0;
 }
 
+/* Attention's end of eq. 5: with the detail weights renormalised per
+ * cell, c = clamp(1/2 + 1/2 (k_b (n_b . l) + s sum), 0, 1), s = D / NORM,
+ * D = sum_{i<b} k_i, NORM = sum k_i f_i; the detail layers (after BASE,
+ * BPLANE apart, or NULL) are scaled alike. */
+static void attention_finish(const struct render_job *job,
+                             const struct field *nb, size_t off, int w,
+                             const struct shade_params *p, const float *sum,
+                             const float *norm, float *c, float *layers,
+                             size_t bplane)
+{
+	int b = p->b;
+	double D = 0;
+	for (int i = 0; i < b; i++)
+		D += p->k[i];
+	float base[w > 0 ? w : 1];
+	job->method->base(nb, off, w, p, base);
+	for (int x = 0; x < w; x++) {
+		double s = norm[x] > 0 ? D / norm[x] : 0.0;
+		c[x] = (float)shade_clamp(0.5 + 0.5 * (base[x] + s * sum[x]), 0.0,
+		                          1.0);
+		for (int k = 1; layers && k <= b; k++)
+			layers[k * bplane + x] *= (float)s;
+	}
+}
+
+/* Detail term I of region row Y with eq. 9's lights, from the curvature
+ * of N_{I+1} (NI1); false when out of memory. */
+static bool band_lit(const struct render_job *job, const struct grid *g,
+                     const struct field *ni, const struct field *ni1, int i,
+                     const double *sigma, int cx, int y, int cw, size_t off,
+                     const struct shade_params *sp, float *dest)
+{
+	float *l3 = malloc(sizeof(float) * 3 * (size_t)cw);
+	if (!l3)
+		return false;
+	int Y = g->y0 + y;
+	double dx = job->dx[Y], dy = job->dy[Y];
+	double sg = sigma[i] * sqrt(dx * dy);
+	principal_light_row(ni1, g, cx, y, cw, dx, dy, job->principal * sg * sg,
+	                    sp->l, l3, l3 + cw, l3 + 2 * cw);
+	job->method->detail_lit(ni, ni1, i, off, cw, sp, l3, l3 + cw, l3 + 2 * cw,
+	                        dest);
+	free(l3);
+	return true;
+}
+
+bool render_scale_needed(const struct shade_params *p, int i)
+{
+	return p->k[i - 1] != 0 || p->k[i] != 0;
+}
+
 static int region_multiscale(struct region *r, int cx, int cy, int cw,
                              int ch, float *band, size_t bstride,
                              size_t bplane, struct progress *pr)
@@ -293,8 +345,9 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	int w = g->w, h = g->h, b = job->shade.b, rc = -1;
 	size_t n = (size_t)w * (size_t)h;
 	struct field base = { 0 }, fa = { 0 }, fb = { 0 };
-	float *sum[2] = { NULL, NULL }, *term = NULL;
+	float *sum[2] = { NULL, NULL }, *term = NULL, *dist = NULL, *norm = NULL;
 	void *state = NULL;
+	struct attention att;
 	double sigma[XS_MAX_SCALES + 1], done = 1.0;
 	struct rect core = { cx, cy, cx + cw, cy + ch };
 	for (int i = 0; i <= b; i++)
@@ -305,47 +358,104 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	    field_alloc(&fb, n, r->holes) < 0 ||
 	    !(sum[0] = mem_calloc(n * sizeof(float))) ||
 	    (pl.lights == 2 && !(sum[1] = mem_calloc(n * sizeof(float)))) ||
-	    (pl.layers >= 0 && !(term = mem_calloc(n * sizeof(float)))) ||
+	    ((pl.layers >= 0 || job->attention) &&
+	     !(term = mem_calloc(n * sizeof(float)))) ||
+	    (job->attention &&
+	     (!(dist = mem_alloc(sizeof(float) * (size_t)cw * ch)) ||
+	      !(norm = mem_calloc(sizeof(float) * (size_t)cw * ch)))) ||
 	    !(state = sm->start(g, sigma, b)))
 		goto cleanup;
 	if (base_field(r, &base) < 0 || report(pr, done) < 0)
 		goto cleanup;
+	/* Attention: the core's distances from the focus, once. */
+	if (job->attention) {
+		att = *job->attention;
+		attention_prepare(&att, sigma, b);
+		for (int y = 0; y < ch; y++)
+			attention_distances(&att, g->x0 + cx, g->y0 + cy + y, cw,
+			                    dist + (size_t)y * cw);
+	}
 
 	/* Two live scales: PREV = n_i and CUR = n_{i+1}, then swap. */
 	const struct field *prev = &base;
 	struct field *cur = &fa, *spare = &fb;
+	bool have_prev = true;     /* PREV is n_{i-1} (not skipped) */
+	int lit_failed = 0;
 	for (int i = 1; i <= b; i++) {
-		/* PREV is BASE itself (no blur) for the first scale. */
-		double sp = i == 1 ? 0.0 : sigma[i - 1];
-		if (sm->scale(state, &base, prev, sp, sigma[i], &core, cur) < 0)
+		const struct shade_params *p0 = &job->shade;
+		if (!render_scale_needed(p0, i)) {
+			have_prev = false;
+			if (report(pr, done += sm->cost(sigma[i])) < 0)
+				goto cleanup;
+			continue;
+		}
+		/* From PREV when it is n_{i-1}; else from BASE, with no blur
+		 * behind it (as for the first scale). */
+		double sp = i == 1 || !have_prev ? 0.0 : sigma[i - 1];
+		if (sm->scale(state, &base, have_prev ? prev : &base, sp, sigma[i],
+		              &core, cur) < 0)
 			goto cleanup;
-		/* Shading is needed only where the tile keeps its pixels.  A
-		 * layer is the term alone (0 + t is t exactly, so the sum is the
-		 * same as without layers). */
-		for (int l = 0; l < pl.lights; l++) {
+		/* Shading is needed only where the tile keeps its pixels, and
+		 * only for a band with a weight (with attention: a weight
+		 * somewhere in the tile).  A layer is the term alone (0 + t is t
+		 * exactly, so the sum is the same as without layers). */
+		float maxf = 1.0f;
+		if (job->attention) {
+			maxf = 0.0f;
+			for (size_t k = 0; k < (size_t)cw * ch && maxf == 0.0f; k++)
+				maxf = attention_falloff(&att, i - 1, dist[k]);
+		}
+		for (int l = 0; l < pl.lights && p0->k[i - 1] != 0 && have_prev &&
+		                maxf > 0.0f; l++) {
 			const struct shade_params *sp = light(job, l);
 			float *lay = pl.layers < 0 ? NULL
 			           : band + (pl.layers + l * (b + 1) + i) * bplane;
+			float ki = (float)sp->k[i - 1];
+			bool lit = job->principal > 0 && m->detail_lit;
 #pragma omp parallel for schedule(static)
 			for (int y = cy; y < cy + ch; y++) {
 				size_t off = (size_t)y * w + cx;
-				if (!lay) {
-					m->detail(prev, cur, i - 1, off, cw, sp, sum[l]);
+				bool direct = !lay && !job->attention;
+				float *dest = direct ? sum[l] : term;
+				if (!direct)
+					memset(term + off, 0, sizeof(float) * (size_t)cw);
+				if (lit && !band_lit(job, g, prev, cur, i - 1, sigma, cx, y,
+				                     cw, off, sp, dest)) {
+#pragma omp atomic write
+					lit_failed = 1;
 					continue;
 				}
+				if (!lit)
+					m->detail(prev, cur, i - 1, off, cw, sp, dest);
+				if (direct)
+					continue;
 				float *t = term + off, *s = sum[l] + off,
-				      *o = lay + (size_t)(y - cy) * bstride;
-				memset(t, 0, sizeof(float) * (size_t)cw);
-				m->detail(prev, cur, i - 1, off, cw, sp, term);
+				      *o = lay ? lay + (size_t)(y - cy) * bstride : NULL;
+				if (job->attention) {
+					const float *d = dist + (size_t)(y - cy) * cw;
+					float *nm = norm + (size_t)(y - cy) * cw;
+					for (int x = 0; x < cw; x++) {
+						float f = attention_falloff(&att, i - 1, d[x]);
+						t[x] *= f;
+						if (l == 0)
+							nm[x] += ki * f;
+					}
+				}
 				for (int x = 0; x < cw; x++) {
-					o[x] = t[x];
+					if (o)
+						o[x] = t[x];
 					s[x] += t[x];
 				}
 			}
 		}
+		if (lit_failed) {
+			error_set("out of memory");
+			goto cleanup;
+		}
 		struct field *next = prev == &base ? spare : (struct field *)prev;
 		prev = cur;
 		cur = next;
+		have_prev = true;
 		if (report(pr, done += sm->cost(sigma[i])) < 0)
 			goto cleanup;
 	}
@@ -359,13 +469,17 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		for (int l = 0; l < pl.lights; l++) {
 			const struct shade_params *sp = light(job, l);
 			float *o = band + l * bplane + (size_t)y * bstride;
-			m->finish(prev, off, cw, sp, sum[l], o);
 			float *base = NULL;
 			if (pl.layers >= 0) {
 				base = band + (pl.layers + l * (b + 1)) * bplane +
 				       (size_t)y * bstride;
 				m->base(prev, off, cw, sp, base);
 			}
+			if (job->attention)
+				attention_finish(job, prev, off, cw, sp, sum[l] + off,
+				                 norm + (size_t)y * cw, o, base, bplane);
+			else
+				m->finish(prev, off, cw, sp, sum[l], o);
 			/* Nodata stays nodata in every plane. */
 			for (int x = 0; x < cw; x++)
 				if (isnan(hz[x])) {
@@ -385,6 +499,8 @@ cleanup:
 	mem_release(sum[0]);
 	mem_release(sum[1]);
 	mem_release(term);
+	mem_release(dist);
+	mem_release(norm);
 	return rc;
 }
 

@@ -9,6 +9,7 @@
 #include <stdbool.h>
 #include <gdal.h>
 
+#include "attention.h"
 #include "shade.h"
 #include "smooth.h"
 #include "tiles.h"
@@ -46,6 +47,11 @@ struct render_job {
 	int lights;                /* 1 (or 0) or 2 */
 	struct shade_params shade2;
 	bool heights, layers;
+	/* Principal-direction light adjustment (principal.h): the strength S
+	 * (s = S sigma_i^2, sigma_i in ground units); 0 for none. */
+	double principal;
+	/* Attention (attention.h): NULL for none.  Prepared by render_run. */
+	const struct attention *attention;
 	/* Heights: the whole raster in memory (Z, row-major, NaN = nodata),
 	 * or READ when Z is NULL. */
 	const float *z;
@@ -64,6 +70,10 @@ struct render_job {
 	render_block_sink block_sink;
 	double band_bytes;
 };
+
+/* Whether smoothed scale I (1 .. b) is needed: some term that uses n_I
+ * has a weight (k_{I-1} or k_I not 0); the others are not computed. */
+bool render_scale_needed(const struct shade_params *p, int i);
 
 /* The number of planes delivered per pixel. */
 int render_planes(const struct render_job *job);

@@ -2,10 +2,12 @@
 #include <math.h>
 #include <string.h>
 
+#include "output.h"
 #include "shade.h"
 
 const struct shade_method *const shade_methods[] = {
-	&shade_exaggerated, &shade_toon, &shade_cosine, &shade_lambert, NULL,
+	&shade_exaggerated, &shade_toon, &shade_cosine, &shade_lambert,
+	&shade_multidirectional, &shade_combined, &shade_igor, NULL,
 };
 
 const struct shade_method *shade_find(const char *name)
@@ -22,4 +24,18 @@ void shade_light(double az, double alt, double l[3])
 	l[0] = sin(a) * cos(e);
 	l[1] = cos(a) * cos(e);
 	l[2] = sin(e);
+}
+
+double shade_gdaldem_c(double v)
+{
+	if (v != v)
+		return v;
+	float vf = (float)v;
+	int b = vf < 1.5f ? 1 : vf >= 254.5f ? 255 : (int)(vf + 0.5f);
+	float c = (float)shade_clamp((v - 1.0) / 254.0, 0.0, 1.0);
+	while (output_byte(c) < b && c < 1.0f)
+		c = nextafterf(c, 2.0f);
+	while (output_byte(c) > b && c > 0.0f)
+		c = nextafterf(c, -1.0f);
+	return c;
 }

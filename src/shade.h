@@ -31,6 +31,12 @@ struct shade_method {
 	void (*finish)(const struct field *nb, size_t off, int w,
 	               const struct shade_params *p, const float *sum,
 	               float *c);
+	/* As detail, with a light of its own for each of the W cells: LX,
+	 * LY, LZ[0 .. W-1] (for --principal; need not be unit vectors). */
+	void (*detail_lit)(const struct field *ni, const struct field *ni1,
+	                   int i, size_t off, int w, const struct shade_params *p,
+	                   const float *lx, const float *ly, const float *lz,
+	                   float *sum);
 	/* The base coat k_b (n_b . l) of row Y into OUT[0 .. W-1] (the
 	 * term finish adds to SUM; for --layers). */
 	void (*base)(const struct field *nb, size_t off, int w,
@@ -38,10 +44,19 @@ struct shade_method {
 };
 
 extern const struct shade_method shade_lambert, shade_cosine, shade_toon,
-	shade_exaggerated;
+	shade_exaggerated, shade_multidirectional, shade_combined, shade_igor;
 extern const struct shade_method *const shade_methods[];
 
 const struct shade_method *shade_find(const char *name);
+
+/* The c whose Byte encoding (output_byte) is gdaldem's Byte for its
+ * hillshade value V (1 + 254 c for its hillshades, 255 s for -igor):
+ * gdaldem casts V to float and GDAL rounds that to Byte as
+ * (int)(V + 0.5f).  c is (V - 1) / 254 clamped to [0, 1], as a float,
+ * moved by a float step or two where that float would round to the other
+ * Byte (V within about 1e-5 of a half level).  V < 1.5 gives Byte 1
+ * (gdaldem's -igor gives 0, its nodata, for V < 0.5). */
+double shade_gdaldem_c(double v);
 
 /* l = (sin az cos alt, cos az cos alt, sin alt), angles in degrees. */
 void shade_light(double az, double alt, double l[3]);

@@ -95,6 +95,41 @@ static void exaggerated_detail(const struct field *ni, const struct field *ni1,
 		             w, &pk, sum + off);
 }
 
+/* Detail term I with a light per cell (eq. 9's l_eff): detail_row's
+ * arithmetic, step for step, so that an unchanged light gives the same
+ * floats (it runs only with --principal). */
+static void exaggerated_detail_lit(const struct field *ni,
+                                   const struct field *ni1, int i, size_t off,
+                                   int w, const struct shade_params *prm,
+                                   const float *lxs, const float *lys,
+                                   const float *lzs, float *sum)
+{
+	const float a = (float)prm->a, eps2 = (float)(prm->eps * prm->eps);
+	const float k = (float)prm->k[i];
+	const float *p0 = ni->p + off, *q0 = ni->q + off, *p1 = ni1->p + off,
+	            *q1 = ni1->q + off;
+	const float *w0 = ni->w ? ni->w + off : NULL,
+	            *w1 = ni1->w ? ni1->w + off : NULL;
+	for (int x = 0; x < w; x++) {
+		const float lx = lxs[x], ly = lys[x], lz = lzs[x];
+		float az0 = w0 ? w0[x] : 1.0f, az1 = w1 ? w1[x] : 1.0f;
+		float m0 = p0[x] * p0[x] + q0[x] * q0[x] + az0 * az0;
+		float m1 = p1[x] * p1[x] + q1[x] * q1[x] + az1 * az1;
+		m0 = m0 > 1e-30f ? m0 : 1e-30f;
+		m1 = m1 > 1e-30f ? m1 : 1e-30f;
+		float i0 = 1.0f / sqrtf(m0), i1 = 1.0f / sqrtf(m1);
+		float nx = p0[x] * i0, ny = q0[x] * i0, nz = az0 * i0;
+		float sx = p1[x] * i1, sy = q1[x] * i1, sz = az1 * i1;
+		float sl = sx * lx + sy * ly + sz * lz;
+		float px = lx - sx * sl, py = ly - sy * sl, pz = lz - sz * sl;
+		float np = nx * px + ny * py + nz * pz;
+		float ci = a * np / sqrtf(px * px + py * py + pz * pz + eps2);
+		ci = ci > -1.0f ? ci : -1.0f;
+		ci = ci < 1.0f ? ci : 1.0f;
+		sum[off + (size_t)x] += k * ci;
+	}
+}
+
 /* n_b . l at cell J, from the unnormalised m_b (0 at nodata). */
 static inline double base_dot(const struct field *nb, size_t j,
                               const double *l)
@@ -133,4 +168,5 @@ const struct shade_method shade_exaggerated = {
 	.detail = exaggerated_detail,
 	.finish = exaggerated_finish,
 	.base = exaggerated_base,
+	.detail_lit = exaggerated_detail_lit,
 };

@@ -63,8 +63,13 @@ expect_error "failed run keeps OUTPUT" 1 "band 5 requested" -- -q -b 5 "$DEM" "$
 mkdir -p "$WORK/int"
 "$EXSHADE" -q -n 13 --smooth exact "$WORK/big.tif" "$WORK/int/out.tif" &
 pid=$!
-sleep 2
-ls -a "$WORK/int" | grep -q '\.exshade-' && ok "running: the output is a temporary file" || bad "running: no temporary file seen"
+# wait (up to 60 s: under valgrind start-up is slow) for the temporary
+seen=0
+for i in $(seq 120); do
+	if ls -a "$WORK/int" | grep -q '\.exshade-'; then seen=1; break; fi
+	sleep 0.5
+done
+[ $seen = 1 ] && ok "running: the output is a temporary file" || bad "running: no temporary file seen"
 kill -TERM $pid 2> /dev/null
 wait $pid 2> /dev/null || true
 if ls -a "$WORK/int" | grep -q '\.exshade-'; then bad "interrupted: temporary file left"; ls -la "$WORK/int"

@@ -57,3 +57,19 @@ no_leftovers() {
 }
 
 checksum() { gdalinfo -checksum "$1" | sed -n 's/.*Checksum=\([0-9]*\).*/\1/p' | head -1; }
+
+# A Python with numpy and GDAL's bindings for reference computations:
+# Debian's (python3-gdal, python3-numpy), or whatever python3 has them.
+# Empty when there is none; tests that need it skip.
+PYTHON=
+for p in /usr/bin/python3 python3; do
+	if "$p" -c 'import numpy; from osgeo import gdal' 2> /dev/null; then
+		PYTHON=$p; break
+	fi
+done
+need_python() {
+	if [ -z "$PYTHON" ]; then
+		echo "SKIP: python3 with numpy and GDAL's bindings (Debian: python3-numpy python3-gdal) is needed"
+		exit 77
+	fi
+}

@@ -196,7 +196,8 @@ static void case_methods(void)
 	double d = 0.944540235;
 	CHECK_NEAR(hand_dot(0.5, -0.25, p.l), d, 1e-9);
 	CHECK_NEAR(shade_n0_dot_l(0.5, -0.25, p.l), d, 1e-9);
-	CHECK_NEAR(lam->pixel(0.5, -0.25, &p), d, 1e-9);
+	/* lambert gives the float whose Byte is gdaldem's: d to float precision */
+	CHECK_NEAR(lam->pixel(0.5, -0.25, &p), d, 1e-7);
 	CHECK_NEAR(cos_->pixel(0.5, -0.25, &p), 0.5 + 0.5 * d, 1e-9);
 	CHECK_NEAR(toon->pixel(0.5, -0.25, &p), 1.0, 0);      /* 30 d > 1 */
 	p.a = 0.5;

@@ -52,7 +52,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t size)
 	if (size < 16)
 		return 0;
 	int w = 1 + d[0] % 24, h = 1 + d[1] % 24;
-	const struct shade_method *m = shade_methods[d[2] % 4];
+	int nm = 0;
+	while (shade_methods[nm])
+		nm++;
+	const struct shade_method *m = shade_methods[d[2] % nm];
 	const struct smooth_method *sm = smooth_methods[d[3] % 3];
 	double a = d[4] == 255 ? 1e6 : d[4] / 4.0;
 	int b = 1 + d[5] % XS_MAX_SCALES;
