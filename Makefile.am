@@ -56,8 +56,10 @@ include tests/Makefile.inc
 bench: all $(check_PROGRAMS)
 	$(srcdir)/tests/bench/accuracy
 	$(srcdir)/tests/bench/scale
+	$(srcdir)/tests/bench/effects
 .PHONY: bench
-EXTRA_DIST += tests/bench/accuracy tests/bench/scale doc/pictures.sh
+EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
+	doc/pictures.sh
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about
 # 20 times the plain run).  Build without --enable-asan first: the two
