@@ -94,5 +94,26 @@ expect_error "power out of range" 2 "-p: 11 is out of range" -- -p 11 "$DEM" "$O
 expect_error "unknown method" 2 "-m: unknown method 'phong'" -- -m phong "$DEM" "$O"
 expect_error "unknown type" 2 "-ot: 'Int8' is not Byte, UInt16 or Float32" -- -ot Int8 "$DEM" "$O"
 expect_error "bad creation option" 2 "-co: 'TILED' is not NAME=VALUE" -- -co TILED "$DEM" "$O"
+# every numeric option: text, empty, NaN, inf and out of range, each a
+# usage error naming the option (options that apply only with another
+# come with it)
+for spec in "-az||" "-alt||91" "-a||-1" "-n||17" "--sigma||0" "-p||-11" \
+            "--contrast||-1" "-z||0" "-s||-2" "-b||0" "--mem-limit||1M" \
+            "--threads||0" "--gamma|--colormap gamma|0" "-az2|--colormap2d duotone|" \
+            "--principal||-1" "--focus-radius|--focus 1,2|0"; do
+	opt=${spec%%|*}; rest=${spec#*|}; with=${rest%%|*}; range=${rest#*|}
+	for v in north "" nan inf $range; do
+		case $v in
+		north|"") re="^exshade: $opt: '$v' is not a (number|whole number|size)" ;;
+		nan|inf) re="^exshade: $opt: '$v' is not a (finite number|whole number|size)" ;;
+		*) re="^exshade: $opt: ($v is out of range|must be greater than 0|$v is too small)" ;;
+		esac
+		# shellcheck disable=SC2086
+		expect_error "$opt '$v'" 2 "$re" -- $with $opt "$v" "$DEM" "$O"
+	done
+done
+for v in "" 1 "a,2" "1,b" "1,nan" "inf,2"; do
+	expect_error "--focus '$v'" 2 "^exshade: --focus: " -- --focus "$v" "$DEM" "$O"
+done
 no_leftovers "$O" && ok "no output after usage errors" || bad "output left behind"
 finish
