@@ -401,6 +401,13 @@ static int run(const struct options *o)
 	/* Tiles must all carry the weight channel if any cell is nodata. */
 	if (job.method->multiscale && dem_may_have_holes(d, &job.holes) < 0)
 		goto fail;
+	struct tiles plan;
+	render_plan(&job, &plan);
+	if (job.mem_limit > 0 && plan.peak > job.mem_limit)
+		msg_warning("--mem-limit %.0f MiB is too small for tiles with a "
+		            "halo of %d px (b = %d): using about %.0f MiB",
+		            o->mem_limit / 1048576.0, plan.halo, job.shade.b,
+		            plan.peak / 1048576.0);
 	msg_set_quiet(o->quiet);
 	if (render_run(&job, NULL, &sink, msg_progress, &ticks) < 0)
 		goto fail;

@@ -1,5 +1,6 @@
 /* tiles.c - the tiling of a render. */
 #include <math.h>
+#include <stdbool.h>
 
 #include "tiles.h"
 
@@ -65,10 +66,12 @@ void tiles_plan(int raster_w, int raster_h, int ww, int wh, int halo,
                 double bpp, double band, double mem, double sec_per_px,
                 struct tiles *t)
 {
+	/* The cheapest tiling that fits in MEM; when none does (a halo too
+	 * wide for the limit), the one that needs the least memory. */
 	fill(t, raster_w, raster_h, ww, wh, ww, wh, halo, bpp, band);
-	double best_cost = mem > 0 && t->peak > mem ? INFINITY
-	                                            : cost(t, ww, wh, sec_per_px);
-	struct tiles best = *t;
+	bool fits = !(mem > 0 && t->peak > mem);
+	double best_cost = fits ? cost(t, ww, wh, sec_per_px) : INFINITY;
+	struct tiles best = *t, least = *t;
 	/* Full-width strips, then square tiles, from small to as large as
 	 * fits, in steps of about 10 %. */
 	for (int shape = 0; shape < 2; shape++) {
@@ -78,16 +81,19 @@ void tiles_plan(int raster_w, int raster_h, int ww, int wh, int halo,
 			int tw = shape == 0 ? ww : core > ww ? ww : (int)core;
 			struct tiles c;
 			balanced(&c, raster_w, raster_h, ww, wh, tw, th, halo, bpp, band);
-			if (mem > 0 && c.peak > mem && th > MIN_CORE)
-				break;
+			if (c.peak < least.peak)
+				least = c;
+			if (mem > 0 && c.peak > mem)
+				break;          /* larger tiles need more */
 			double k = cost(&c, ww, wh, sec_per_px);
 			if (k < best_cost) {
 				best_cost = k;
 				best = c;
+				fits = true;
 			}
 			if ((th >= wh && tw >= ww) || core > top)
 				break;
 		}
 	}
-	*t = best;
+	*t = fits ? best : least;
 }

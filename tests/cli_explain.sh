@@ -28,4 +28,19 @@ printf 'ncols 4\nnrows 3\nxllcorner 0\nyllcorner 0\ncellsize 10\n1 2 3 4\n5 6 7 
 "$EXSHADE" --explain "$grid" > "$WORK/plan4" 2> "$WORK/err"
 grep -q 'no CRS and no -s' "$WORK/plan4" && grep -q '^exshade: warning: .*has no CRS' "$WORK/err" &&
 	ok "explain: no CRS gives scale 1 and a warning" || bad "explain: no-CRS plan or warning missing"
+# the tiling stays within --mem-limit whenever a tiling can (wide halos
+# included), and says so when none can
+"$TOOLS/../samples/make-sample" fractal "$WORK/f.tif" 1600
+mib() { sed -n 's/^memory *about \([0-9.]*\) MiB for tiles.*/\1/p' "$1"; }
+for m in 96 192 512; do
+	"$EXSHADE" --explain -n 13 --mem-limit ${m}M "$WORK/f.tif" > "$WORK/p"
+	budget=$(awk -v m=$m 'BEGIN { b = m * 7 / 8 - 64; if (b < m / 2) b = m / 2; print b }')
+	awk -v a="$(mib "$WORK/p")" -v b="$budget" 'BEGIN { exit !(a <= b) }' &&
+		ok "explain: -n 13 --mem-limit ${m}M plans $(mib "$WORK/p") MiB of tiles (budget $budget)" ||
+		bad "explain: -n 13 --mem-limit ${m}M plans $(mib "$WORK/p") MiB, over $budget"
+done
+"$EXSHADE" -q -n 13 --mem-limit 16M "$WORK/f.tif" "$WORK/o.tif" 2> "$WORK/err"
+grep -q '^exshade: warning: --mem-limit 16 MiB is too small for tiles with a halo' "$WORK/err" &&
+	ok "a --mem-limit no tiling fits: a warning with the memory used" ||
+	bad "no warning for a --mem-limit too small: $(cat "$WORK/err")"
 finish
