@@ -367,6 +367,12 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		goto cleanup;
 	if (base_field(r, &base) < 0 || report(pr, done) < 0)
 		goto cleanup;
+	/* Layers start at 0: a band that is not shaded (no weight, or none
+	 * on this tile) is a layer of zeros. */
+	for (int k = 0; pl.layers >= 0 && k < pl.lights * (b + 1); k++)
+		for (int y = 0; y < ch; y++)
+			memset(band + (pl.layers + k) * bplane + (size_t)y * bstride, 0,
+			       sizeof(float) * (size_t)cw);
 	/* Attention: the core's distances from the focus, once. */
 	if (job->attention) {
 		att = *job->attention;

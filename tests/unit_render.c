@@ -755,7 +755,7 @@ static void case_planes(void)
 			int same2 = (isnan(c2) && isnan(ne[i])) || c2 == ne[i];
 			int sameh = (isnan(h) && isnan(z[i])) || h == z[i];
 			if (!same || !same2 || !sameh) {
-				CHECK(0, "cell %zu: c %g (alone %g), c' %g (alone %g), z %g "
+				(void)CHECK(0, "cell %zu: c %g (alone %g), c' %g (alone %g), z %g "
 				      "(input %g)", i, c, one[i], c2, ne[i], h, z[i]);
 				bad++;
 			}
@@ -768,18 +768,41 @@ static void case_planes(void)
 				double got = isnan(sum) ? NAN
 				           : shade_clamp(0.5 + 0.5 * sum, 0, 1);
 				if (!((isnan(got) && isnan(want)) || fabs(got - want) < 2e-6)) {
-					CHECK(0, "cell %zu light %d: layers give %g, c %g", i,
+					(void)CHECK(0, "cell %zu light %d: layers give %g, c %g", i,
 					      l + 1, got, want);
 					bad++;
 				}
 			}
 		}
 		free(s.c);
+		/* no weight at all (--contrast 0): no scale is smoothed, c = 1/2
+		 * and every layer is 0 (found by fuzzing: they were unset) */
+		plan_weights(job.shade.b, 1, -0.5, 0, job.shade.k);
+		job.shade2 = job.shade;
+		shade_light(45, 45, job.shade2.l);
+		s = (struct collect_planes){ malloc(sizeof(float) * W * H * np), W,
+		                             H, np, 0 };
+		for (size_t k = 0; k < (size_t)W * H * np; k++)
+			s.c[k] = -7;
+		CHECK_INT(render_run(&job, collect_all, &s, NULL, NULL), 0);
+		for (size_t k = 0; multi && k < n; k++) {
+			if (isnan(z[k]))
+				continue;
+			if (!CHECK(s.c[k] == 0.5f && s.c[n + k] == 0.5f,
+			           "contrast 0: c %g, c' %g at %zu", s.c[k], s.c[n + k], k))
+				break;
+			for (int p = 3; p < np; p++)
+				if (!CHECK(s.c[p * n + k] == 0, "contrast 0: layer %d is %g",
+				           p, s.c[p * n + k]))
+					break;
+		}
+		free(s.c);
 		free(one);
 		free(ne);
 		CASE_END("planes %s: c' with the second light equals a render lit "
 		         "from there, heights pass through%s", METHODS[mi],
-		         multi ? ", 1/2 + 1/2 (sum of layers) = c" : "");
+		         multi ? ", 1/2 + 1/2 (sum of layers) = c; with no weight "
+		                 "c = 1/2 and the layers 0" : "");
 	}
 	free(dx);
 	free(dy);
