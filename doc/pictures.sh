@@ -25,3 +25,18 @@ for f in duotone tint; do
 done
 convert "$tmp/duotone.png" "$tmp/tint.png" +append "$top/doc/colour.png"
 echo "wrote doc/colour.png from $dem"
+
+# The paper's extensions: attention around a point (left) and the
+# principal-direction light adjustment (right), with the README's commands.
+if [ "$dem" != "$top/samples/radial-hill.tif" ]; then
+	focus=-84.30,36.62
+else
+	focus=501280,5001280
+fi
+"$top/exshade" -q --focus "$focus" --focus-radius 3000 "$dem" "$tmp/focus.tif"
+"$top/exshade" -q --principal 200 "$dem" "$tmp/principal.tif"
+for f in focus principal; do
+	gdal_translate -q -of PNG "$tmp/$f.tif" "$tmp/$f.png"
+done
+convert "$tmp/focus.png" "$tmp/principal.png" +append "$top/doc/extensions.png"
+echo "wrote doc/extensions.png from $dem"

@@ -1,12 +1,13 @@
 /* attention.h - the paper's attention (Figure 9): each detail band's
  * weight falls off with ground distance d from a point of interest, the
- * finer bands faster, and the detail weights are renormalised to their
- * unmodulated sum, so that far away the coarse bands carry the detail:
+ * finer bands faster, and the weights are renormalised to their
+ * unmodulated sum K, so that far away the base coat and the coarse bands
+ * carry the whole contrast:
  *
  *     f_i(d) = (1 - (d / R_i)^2)^2 for d < R_i, else 0    i = 0 .. b-2
  *     R_i    = R sqrt(sigma_i / sigma_0)
- *     f_{b-1} = 1                    (the coarsest detail band stays)
- *     k_i'   = k_i f_i (sum_{j<b} k_j) / (sum_{j<b} k_j f_j),   k_b' = k_b
+ *     f_{b-1} = f_b = 1          (the coarsest detail band and the base)
+ *     k_i'   = k_i f_i K / (sum_{j<=b} k_j f_j),   K = sum_{j<=b} k_j
  *
  * At the focus (d = 0) every weight is the unmodulated one; the finest
  * band is gone at R, band i at R 2^(i/4); beyond R_{b-2} only the base

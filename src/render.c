@@ -282,10 +282,11 @@ static int base_field(const struct region *r, struct field *base)
 	return failed ? -1 : 0;
 }
 
-/* Attention's end of eq. 5: with the detail weights renormalised per
- * cell, c = clamp(1/2 + 1/2 (k_b (n_b . l) + s sum), 0, 1), s = D / NORM,
- * D = sum_{i<b} k_i, NORM = sum k_i f_i; the detail layers (after BASE,
- * BPLANE apart, or NULL) are scaled alike. */
+/* Attention's end of eq. 5: with the weights renormalised per cell,
+ * c = clamp(1/2 + 1/2 s (k_b (n_b . l) + sum), 0, 1), s = K / (k_b +
+ * NORM), K = sum_{i<=b} k_i, NORM = sum_{i<b} k_i f_i; the layers (BASE
+ * and the detail planes after it, BPLANE apart, or NULL) are scaled
+ * alike. */
 static void attention_finish(const struct render_job *job,
                              const struct field *nb, size_t off, int w,
                              const struct shade_params *p, const float *sum,
@@ -293,16 +294,17 @@ static void attention_finish(const struct render_job *job,
                              size_t bplane)
 {
 	int b = p->b;
-	double D = 0;
-	for (int i = 0; i < b; i++)
-		D += p->k[i];
+	double K = 0;
+	for (int i = 0; i <= b; i++)
+		K += p->k[i];
 	float base[w > 0 ? w : 1];
 	job->method->base(nb, off, w, p, base);
 	for (int x = 0; x < w; x++) {
-		double s = norm[x] > 0 ? D / norm[x] : 0.0;
-		c[x] = (float)shade_clamp(0.5 + 0.5 * (base[x] + s * sum[x]), 0.0,
+		double den = p->k[b] + norm[x];
+		double s = den > 0 ? K / den : 0.0;
+		c[x] = (float)shade_clamp(0.5 + 0.5 * s * (base[x] + sum[x]), 0.0,
 		                          1.0);
-		for (int k = 1; layers && k <= b; k++)
+		for (int k = 0; layers && k <= b; k++)
 			layers[k * bplane + x] *= (float)s;
 	}
 }

@@ -39,21 +39,23 @@ for i in range(b):
     Ri = R * math.sqrt(sig[i] / sig[0])
     t = d / Ri
     f.append(np.where(t < 1, (1 - t * t) ** 2, 0.0) if i < b - 1 else np.ones_like(d))
-D = sum(k[:b])
-norm = sum(k[i] * f[i] for i in range(b))
-s = D / norm
+K = sum(k)
+s = K / (k[b] + sum(k[i] * f[i] for i in range(b)))
 ok = True
 for i in range(b):
     want = plain[2 + i] * f[i] * s
     ok &= np.allclose(att[2 + i], want, rtol=0, atol=2e-5)
-check("attention: detail layer i = k_i c_i f_i(d) D / sum k_j f_j on every "
+check("attention: detail layer i = k_i c_i f_i(d) K / sum k_j f_j on every "
       "pixel (f_i, R_i as in the man page)", bool(ok))
-check("attention: the base coat is unchanged", np.array_equal(att[1], plain[1]))
+check("attention: the base coat is scaled alike",
+      np.allclose(att[1], plain[1] * s, rtol=0, atol=2e-6))
 far = d > R * math.sqrt(sig[b - 2] / sig[0])
+sf = K / (k[b] + k[b - 1])
 check("attention: far away (%d pixels) only the base coat and the coarsest "
-      "band are left, with the whole detail weight" % far.sum(),
+      "band are left, with the whole contrast" % far.sum(),
       far.sum() > 1000 and np.all(att[2:b + 1][:, far] == 0) and
-      np.allclose(att[b + 1][far], plain[b + 1][far] * D / k[b - 1], atol=2e-5))
+      np.allclose(att[b + 1][far], plain[b + 1][far] * sf, atol=2e-5) and
+      np.allclose(att[1][far], plain[1][far] * sf, atol=2e-5))
 c = np.clip(0.5 + 0.5 * att[1:].sum(axis=0), 0, 1)
 check("attention: c = clamp(1/2 + 1/2 (sum of layers))",
       np.allclose(att[0], c, atol=2e-6))
