@@ -287,7 +287,7 @@ static int base_field(const struct region *r, struct field *base)
  * NORM), K = sum_{i<=b} k_i, NORM = sum_{i<b} k_i f_i; the layers (BASE
  * and the detail planes after it, BPLANE apart, or NULL) are scaled
  * alike. */
-static void attention_finish(const struct render_job *job,
+static bool attention_finish(const struct render_job *job,
                              const struct field *nb, size_t off, int w,
                              const struct shade_params *p, const float *sum,
                              const float *norm, float *c, float *layers,
@@ -297,16 +297,30 @@ static void attention_finish(const struct render_job *job,
 	double K = 0;
 	for (int i = 0; i <= b; i++)
 		K += p->k[i];
-	float base[w > 0 ? w : 1];
-	job->method->base(nb, off, w, p, base);
+	/* The base coat: the layer when there is one, else scratch. */
+	float *base = layers ? layers : malloc(sizeof(float) * (size_t)(w > 0 ? w : 1));
+	if (!base) {               /* out of memory: the row is nodata */
+		for (int x = 0; x < w; x++)
+			c[x] = NAN;
+		return false;
+	}
+	if (!layers)
+		job->method->base(nb, off, w, p, base);
 	for (int x = 0; x < w; x++) {
 		double den = p->k[b] + norm[x];
 		double s = den > 0 ? K / den : 0.0;
 		c[x] = (float)shade_clamp(0.5 + 0.5 * s * (base[x] + sum[x]), 0.0,
 		                          1.0);
-		for (int k = 0; layers && k <= b; k++)
+		for (int k = 1; layers && k <= b; k++)
 			layers[k * bplane + x] *= (float)s;
 	}
+	if (layers)
+		for (int x = 0; x < w; x++)
+			layers[x] *= (float)(p->k[b] + norm[x] > 0
+			                     ? K / (p->k[b] + norm[x]) : 0.0);
+	else
+		free(base);
+	return true;
 }
 
 /* Detail term I of region row Y with eq. 9's lights, from the curvature
@@ -483,10 +497,13 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 				       (size_t)y * bstride;
 				m->base(prev, off, cw, sp, base);
 			}
-			if (job->attention)
-				attention_finish(job, prev, off, cw, sp, sum[l] + off,
-				                 norm + (size_t)y * cw, o, base, bplane);
-			else
+			if (job->attention) {
+				if (!attention_finish(job, prev, off, cw, sp, sum[l] + off,
+				                      norm + (size_t)y * cw, o, base, bplane)) {
+#pragma omp atomic write
+					lit_failed = 1;
+				}
+			} else
 				m->finish(prev, off, cw, sp, sum[l], o);
 			/* Nodata stays nodata in every plane. */
 			for (int x = 0; x < cw; x++)
@@ -496,6 +513,10 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 						base[k * bplane + x] = NAN;
 				}
 		}
+	}
+	if (lit_failed) {
+		error_set("out of memory");
+		goto cleanup;
 	}
 	rc = 0;
 cleanup:
