@@ -9,6 +9,7 @@
 #include <gdal.h>
 
 #include "colormap2d.h"
+#include "dem.h"
 #include "exshade.h"
 
 struct colormap2d {
@@ -103,7 +104,7 @@ void colormap2d_lookup(const struct colormap2d *m, double c, double c2,
 	const int n = m->nch;
 	const float *r0 = m->px + (size_t)y0 * m->w * n;
 	const float *r1 = m->px + (size_t)y1 * m->w * n;
-	float v[4];
+	float v[4] = { 0, 0, 0, 1 };
 	for (int k = 0; k < n; k++) {
 		double a = (1 - fx) * r0[x0 * n + k] + fx * r0[x1 * n + k];
 		double b = (1 - fx) * r1[x0 * n + k] + fx * r1[x1 * n + k];
@@ -157,22 +158,9 @@ static int band_scale(const char *path, int b, GDALRasterBandH band,
 
 struct colormap2d *colormap2d_read(const char *path)
 {
-	VSIStatBufL st;
-	if (VSIStatL(path, &st) == 0 && VSI_ISDIR(st.st_mode)) {
-		error_set("%s: is a directory, not an image", path);
+	GDALDatasetH ds = dem_open_raster(path, "an image");
+	if (!ds)
 		return NULL;
-	}
-	CPLErrorReset();
-	GDALDatasetH ds = GDALOpenEx(path, GDAL_OF_RASTER | GDAL_OF_READONLY,
-	                             NULL, NULL, NULL);
-	if (!ds) {
-		if (VSIStatL(path, &st) != 0)
-			error_set("%s: no such file", path);
-		else
-			error_set("%s: cannot read as an image: %s", path,
-			          gdal_reason("format not recognised"));
-		return NULL;
-	}
 	struct colormap2d *m = NULL;
 	double *row = NULL;
 	int w = GDALGetRasterXSize(ds), h = GDALGetRasterYSize(ds);

@@ -24,11 +24,11 @@ static bool type_is_shadable(GDALDataType t)
 	return t != GDT_Unknown && !GDALDataTypeIsComplex(t);
 }
 
-struct dem *dem_open(const char *path, int band)
+GDALDatasetH dem_open_raster(const char *path, const char *what)
 {
 	VSIStatBufL st;
 	if (VSIStatL(path, &st) == 0 && VSI_ISDIR(st.st_mode)) {
-		error_set("%s: is a directory, not a raster", path);
+		error_set("%s: is a directory, not %s", path, what);
 		return NULL;
 	}
 	CPLErrorReset();
@@ -38,10 +38,17 @@ struct dem *dem_open(const char *path, int band)
 		if (VSIStatL(path, &st) != 0)
 			error_set("%s: no such file", path);
 		else
-			error_set("%s: cannot read as a raster: %s", path,
+			error_set("%s: cannot read as %s: %s", path, what,
 			          gdal_reason("format not recognised"));
-		return NULL;
 	}
+	return ds;
+}
+
+struct dem *dem_open(const char *path, int band)
+{
+	GDALDatasetH ds = dem_open_raster(path, "a raster");
+	if (!ds)
+		return NULL;
 	int nbands = GDALGetRasterCount(ds);
 	if (nbands < 1) {
 		error_set("%s: the raster has no bands", path);

@@ -19,6 +19,11 @@ struct dem {
 	GDALDataType type;
 };
 
+/* GDAL's dataset of the raster file PATH, read-only, or NULL with a
+ * message: a folder, no such file, or not readable as WHAT ("a raster",
+ * "an image"). */
+GDALDatasetH dem_open_raster(const char *path, const char *what);
+
 /* Open PATH, pick band BAND (1-based) and check that it can be shaded:
  * a real-valued band and a north-up (unrotated) geotransform. */
 struct dem *dem_open(const char *path, int band);

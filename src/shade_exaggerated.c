@@ -32,6 +32,28 @@ HOT static void detail_row_1(const float *restrict p0, const float *restrict q0,
                              int n, const struct shade_params *prm,
                              float *restrict sum);
 
+/* c_i of one cell (clamped, before its weight k_i): m_i = (P0,
+ * Q0, AZ0) and m_{i+1} = (P1, Q1, AZ1), light (LX, LY, LZ).  A zero
+ * vector (nodata) gives 0 through a finite inverse, without a branch. */
+static inline __attribute__((always_inline)) float
+detail_cell(float p0, float q0, float az0, float p1, float q1, float az1,
+            float lx, float ly, float lz, float a, float eps2)
+{
+	float m0 = p0 * p0 + q0 * q0 + az0 * az0;
+	float m1 = p1 * p1 + q1 * q1 + az1 * az1;
+	m0 = m0 > 1e-30f ? m0 : 1e-30f;
+	m1 = m1 > 1e-30f ? m1 : 1e-30f;
+	float i0 = 1.0f / sqrtf(m0), i1 = 1.0f / sqrtf(m1);
+	float nx = p0 * i0, ny = q0 * i0, nz = az0 * i0;
+	float sx = p1 * i1, sy = q1 * i1, sz = az1 * i1;
+	float sl = sx * lx + sy * ly + sz * lz;
+	float px = lx - sx * sl, py = ly - sy * sl, pz = lz - sz * sl;
+	float np = nx * px + ny * py + nz * pz;
+	float ci = a * np / sqrtf(px * px + py * py + pz * pz + eps2);
+	ci = ci > -1.0f ? ci : -1.0f;
+	return ci < 1.0f ? ci : 1.0f;
+}
+
 static inline __attribute__((always_inline)) void
 detail_row(const float *restrict p0, const float *restrict q0,
                               const float *restrict w0, const float *restrict p1,
@@ -45,22 +67,8 @@ detail_row(const float *restrict p0, const float *restrict q0,
 	const float k = (float)prm->k[0];
 	for (int x = 0; x < n; x++) {
 		float az0 = has_w ? w0[x] : 1.0f, az1 = has_w ? w1[x] : 1.0f;
-		float m0 = p0[x] * p0[x] + q0[x] * q0[x] + az0 * az0;
-		float m1 = p1[x] * p1[x] + q1[x] * q1[x] + az1 * az1;
-		/* m = 0 only at nodata, where the vector is 0: any finite
-		 * inverse then gives 0, without a branch. */
-		m0 = m0 > 1e-30f ? m0 : 1e-30f;
-		m1 = m1 > 1e-30f ? m1 : 1e-30f;
-		float i0 = 1.0f / sqrtf(m0), i1 = 1.0f / sqrtf(m1);
-		float nx = p0[x] * i0, ny = q0[x] * i0, nz = az0 * i0;
-		float sx = p1[x] * i1, sy = q1[x] * i1, sz = az1 * i1;
-		float sl = sx * lx + sy * ly + sz * lz;
-		float px = lx - sx * sl, py = ly - sy * sl, pz = lz - sz * sl;
-		float np = nx * px + ny * py + nz * pz;
-		float ci = a * np / sqrtf(px * px + py * py + pz * pz + eps2);
-		ci = ci > -1.0f ? ci : -1.0f;
-		ci = ci < 1.0f ? ci : 1.0f;
-		sum[x] += k * ci;
+		sum[x] += k * detail_cell(p0[x], q0[x], az0, p1[x], q1[x], az1, lx,
+		                          ly, lz, a, eps2);
 	}
 }
 
@@ -96,8 +104,8 @@ static void exaggerated_detail(const struct field *ni, const struct field *ni1,
 }
 
 /* Detail term I with a light per cell (eq. 9's l_eff): detail_row's
- * arithmetic, step for step, so that an unchanged light gives the same
- * floats (it runs only with --principal). */
+ * cell formula, so that an unchanged light gives the same floats (it runs
+ * only with --principal). */
 static void exaggerated_detail_lit(const struct field *ni,
                                    const struct field *ni1, int i, size_t off,
                                    int w, const struct shade_params *prm,
@@ -111,22 +119,10 @@ static void exaggerated_detail_lit(const struct field *ni,
 	const float *w0 = ni->w ? ni->w + off : NULL,
 	            *w1 = ni1->w ? ni1->w + off : NULL;
 	for (int x = 0; x < w; x++) {
-		const float lx = lxs[x], ly = lys[x], lz = lzs[x];
 		float az0 = w0 ? w0[x] : 1.0f, az1 = w1 ? w1[x] : 1.0f;
-		float m0 = p0[x] * p0[x] + q0[x] * q0[x] + az0 * az0;
-		float m1 = p1[x] * p1[x] + q1[x] * q1[x] + az1 * az1;
-		m0 = m0 > 1e-30f ? m0 : 1e-30f;
-		m1 = m1 > 1e-30f ? m1 : 1e-30f;
-		float i0 = 1.0f / sqrtf(m0), i1 = 1.0f / sqrtf(m1);
-		float nx = p0[x] * i0, ny = q0[x] * i0, nz = az0 * i0;
-		float sx = p1[x] * i1, sy = q1[x] * i1, sz = az1 * i1;
-		float sl = sx * lx + sy * ly + sz * lz;
-		float px = lx - sx * sl, py = ly - sy * sl, pz = lz - sz * sl;
-		float np = nx * px + ny * py + nz * pz;
-		float ci = a * np / sqrtf(px * px + py * py + pz * pz + eps2);
-		ci = ci > -1.0f ? ci : -1.0f;
-		ci = ci < 1.0f ? ci : 1.0f;
-		sum[off + (size_t)x] += k * ci;
+		sum[off + (size_t)x] += k * detail_cell(p0[x], q0[x], az0, p1[x],
+		                                        q1[x], az1, lxs[x], lys[x],
+		                                        lzs[x], a, eps2);
 	}
 }
 
