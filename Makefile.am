@@ -68,7 +68,7 @@ check-valgrind: all $(check_PROGRAMS)
 	$(MAKE) $(AM_MAKEFLAGS) check TESTS="$(CLI_TESTS)" \
 		EXSHADE=$(abs_top_srcdir)/tests/valgrind-exshade
 .PHONY: check-valgrind
-EXTRA_DIST += tests/valgrind-exshade tests/valgrind.supp
+EXTRA_DIST += tests/valgrind-exshade tests/valgrind.supp tests/valgrind-features
 
 # Fuzzing (libFuzzer, clang): `make fuzz` builds the targets of tests/fuzz
 # with ASan and UBSan and runs each for FUZZ_SECONDS (seeds in
