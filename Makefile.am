@@ -29,7 +29,7 @@ libexshade_a_SOURCES = \
 	src/output.h src/output.c src/exr.h src/exr.c \
 	src/colormap.h src/colormap.c src/colormap2d.h src/colormap2d.c \
 	src/compose.h src/compose.c src/attention.h src/attention.c \
-	src/principal.h src/principal.c
+	src/principal.h src/principal.c src/overview.h src/overview.c
 
 # The command line front end.
 bin_PROGRAMS = exshade

@@ -23,6 +23,7 @@
 #include "msg.h"
 #include "opt.h"
 #include "output.h"
+#include "overview.h"
 #include "plan.h"
 #include "render.h"
 #include "spacing.h"
@@ -56,6 +57,32 @@ static void remove_temp_on_signal(const char *path)
 	signal(SIGHUP, on_signal);
 }
 
+/* The output grid (-outsize, -tr): OW x OH pixels over the window,
+ * averaged down; the window itself without them. */
+static int output_size(const struct options *o, const struct dem *d,
+                       const int win[4], int *ow, int *oh)
+{
+	int ww = win[2], wh = win[3];
+	*ow = ww, *oh = wh;
+	if (o->has_outsize) {
+		*ow = o->outsize[0], *oh = o->outsize[1];
+		if (*ow == 0)
+			*ow = (int)fmax(1, floor((double)*oh * ww / wh + 0.5));
+		if (*oh == 0)
+			*oh = (int)fmax(1, floor((double)*ow * wh / ww + 0.5));
+	} else if (o->has_tr) {
+		*ow = (int)fmax(1, floor(ww * fabs(d->gt[1]) / o->tr[0] + 0.5));
+		*oh = (int)fmax(1, floor(wh * fabs(d->gt[5]) / o->tr[1] + 0.5));
+	}
+	if (*ow > ww || *oh > wh) {
+		error_set("%s: %d x %d is larger than the %d x %d window; exshade "
+		          "averages down, never up (use gdalwarp to enlarge)",
+		          o->has_tr ? "-tr" : "-outsize", *ow, *oh, ww, wh);
+		return -1;
+	}
+	return 0;
+}
+
 /* Where the render's tiles go: through the composer (colour maps, tint,
  * alpha) into the output. */
 struct sink {
@@ -85,6 +112,40 @@ static int block_sink(void *data, int x, int y, int w, int h,
 	compose_block(s->compose, c, stride, plane, w, h, s->scratch);
 	return output_write_block(s->out, x, y, w, h, s->scratch, (size_t)w,
 	                          (size_t)w * (size_t)h);
+}
+
+/* Rows averaged down (-outsize, -tr): each full-resolution row composed,
+ * then added into the output grid, whose finished rows are written. */
+struct rows_down {
+	struct sink *sink;
+	struct overview *ov;
+	int ww;
+};
+
+static int write_down(void *data, int y, const float *row, size_t plane)
+{
+	return output_write_row(data, y, row, plane);
+}
+
+static int row_down(void *data, int y, const float *c, size_t plane)
+{
+	struct rows_down *r = data;
+	struct sink *s = r->sink;
+	if (compose_is_identity(s->compose))
+		return overview_row(r->ov, y, c, plane, write_down, s->out);
+	size_t n = (size_t)r->ww * (size_t)s->bands;
+	if (n > s->cap) {
+		free(s->scratch);
+		s->cap = 0;
+		if (!(s->scratch = malloc(n * sizeof(float)))) {
+			error_set("out of memory");
+			return -1;
+		}
+		s->cap = n;
+	}
+	compose_block(s->compose, c, plane, plane, r->ww, 1, s->scratch);
+	return overview_row(r->ov, y, s->scratch, (size_t)r->ww, write_down,
+	                    s->out);
 }
 
 static int reader(void *data, int x0, int y0, int w, int h, float *z,
@@ -374,9 +435,16 @@ static int run(const struct options *o)
 	job.band_bytes = nbands * (output_is_exr(o->format) ? 4.0
 	                           : output_type_bytes(o->type)) +
 	                 (compose_is_identity(&compose) ? 0 : 4.0 * nbands);
+	int ow, oh;
+	if (output_size(o, d, win, &ow, &oh) < 0)
+		goto fail;
 	if (o->explain) {
 		explain_print(o, d, sp, &job, o->scales == 0, &compose, bands,
 		              nbands);
+		if (ow != win[2] || oh != win[3])
+			printf("resolution %d x %d output pixels: the render's rows "
+			       "averaged down by area (%.4g x %.4g pixels each)\n", ow,
+			       oh, (double)win[2] / ow, (double)win[3] / oh);
 		status = EXIT_OK;
 		goto done;
 	}
@@ -385,10 +453,14 @@ static int run(const struct options *o)
 	memcpy(gt, d->gt, sizeof gt);
 	gt[0] += win[0] * gt[1];
 	gt[3] += win[1] * gt[5];
+	gt[1] *= (double)win[2] / ow;
+	gt[2] *= (double)win[2] / ow;
+	gt[4] *= (double)win[3] / oh;
+	gt[5] *= (double)win[3] / oh;
 	struct output_spec spec = {
 		.path = o->output, .format = o->format,
 		.type = output_is_exr(o->format) ? GDT_Float32 : o->type,
-		.options = o->create_options, .width = win[2], .height = win[3],
+		.options = o->create_options, .width = ow, .height = oh,
 		.nbands = nbands, .bands = bands,
 		.gt = d->has_gt ? gt : NULL, .wkt = d->wkt,
 		.src_has_nodata = d->has_nodata, .src_nodata = d->nodata,
@@ -409,7 +481,17 @@ static int run(const struct options *o)
 		            o->mem_limit / 1048576.0, plan.halo, job.shade.b,
 		            plan.peak / 1048576.0);
 	msg_set_quiet(o->quiet);
-	if (render_run(&job, NULL, &sink, msg_progress, &ticks) < 0)
+	if (ow != win[2] || oh != win[3]) {
+		/* averaged down: whole rows, in order, through the overview */
+		job.block_sink = NULL;
+		struct rows_down rd = { &sink, overview_new(win[2], win[3], ow, oh,
+		                                            nbands), win[2] };
+		int rc = rd.ov ? render_run(&job, row_down, &rd, msg_progress, &ticks)
+		               : -1;
+		overview_free(rd.ov);
+		if (rc < 0)
+			goto fail;
+	} else if (render_run(&job, NULL, &sink, msg_progress, &ticks) < 0)
 		goto fail;
 	struct output *o2 = out;
 	out = NULL;

@@ -26,7 +26,7 @@ enum {
 	O_AZ = 256, O_ALT, O_SIGMA, O_CONTRAST, O_OF, O_CO, O_OT, O_EXPLAIN,
 	O_VERSION, O_SMOOTH, O_MEMLIMIT, O_SRCWIN, O_PROJWIN,
 	O_AZ2, O_COLORMAP, O_GAMMA, O_COLORMAP2D, O_TINT, O_BLEND, O_ALPHA,
-	O_LAYERS, O_FOCUS, O_FOCUS_RADIUS, O_PRINCIPAL,
+	O_LAYERS, O_FOCUS, O_FOCUS_RADIUS, O_PRINCIPAL, O_OUTSIZE, O_TR,
 };
 
 /* One table: getopt's names, the help text and the man page's order. */
@@ -120,6 +120,12 @@ static const struct opt_entry table[] = {
 	{ NULL, "-projwin", "ULX ULY LRX LRY",
 	  "render only this window (coordinates of the input CRS)",
 	  { "projwin" }, O_PROJWIN },
+	{ NULL, "-outsize", "W H",
+	  "output size in pixels, at most the window's (0 for one: keep the "
+	  "aspect); the render averaged down", { "outsize" }, O_OUTSIZE },
+	{ NULL, "-tr", "XRES YRES",
+	  "output pixel size in CRS units, at least the input's", { "tr" },
+	  O_TR },
 	{ "Resources", "--mem-limit", "SIZE",
 	  "working memory for tiles, e.g. 512M, 2G (default 512M)",
 	  { "mem-limit" }, O_MEMLIMIT },
@@ -213,25 +219,31 @@ int opt_size(const char *option, const char *text, double lo, double *out)
 	return 0;
 }
 
-/* "A,B,C,D" (what join_windows makes of the four values) into V. */
-static int four_numbers(const char *option, const char *text, double v[4])
+/* "A,B,C,D" (what join_windows makes of the N values) into V. */
+static int n_numbers(const char *option, const char *text, int want,
+                     double *v)
 {
 	char buf[512], *save = NULL;
 	int n = 0;
 	snprintf(buf, sizeof buf, "%s", text);
 	for (char *t = strtok_r(buf, ",", &save); t;
 	     t = strtok_r(NULL, ",", &save)) {
-		if (n == 4)
+		if (n == want)
 			break;
 		if (opt_number(option, t, -BIG, BIG, &v[n]) < 0)
 			return -1;
 		n++;
 	}
-	if (n != 4 || strtok_r(NULL, ",", &save)) {
-		error_set("%s: needs 4 values", option);
+	if (n != want || strtok_r(NULL, ",", &save)) {
+		error_set("%s: needs %d values", option, want);
 		return -1;
 	}
 	return 0;
+}
+
+static int four_numbers(const char *option, const char *text, double v[4])
+{
+	return n_numbers(option, text, 4, v);
 }
 
 int opt_integer(const char *option, const char *text, long lo, long hi,
@@ -357,6 +369,34 @@ static int take(int id, const char *arg, struct options *o)
 		o->has_srcwin = true;
 		return 0;
 	}
+	case O_OUTSIZE: {
+		double v[2];
+		if (n_numbers("-outsize", arg, 2, v) < 0)
+			return -1;
+		for (int i = 0; i < 2; i++) {
+			if (v[i] != floor(v[i]) || v[i] < 0 || v[i] > 2e9) {
+				error_set("-outsize: %g is not a whole number of pixels",
+				          v[i]);
+				return -1;
+			}
+			o->outsize[i] = (int)v[i];
+		}
+		if (o->outsize[0] == 0 && o->outsize[1] == 0) {
+			error_set("-outsize: 0 0 is no size");
+			return -1;
+		}
+		o->has_outsize = true;
+		return 0;
+	}
+	case O_TR:
+		if (n_numbers("-tr", arg, 2, o->tr) < 0)
+			return -1;
+		if (!(o->tr[0] > 0 && o->tr[1] > 0)) {
+			error_set("-tr: the resolution must be greater than 0");
+			return -1;
+		}
+		o->has_tr = true;
+		return 0;
 	case O_PROJWIN:
 		if (four_numbers("-projwin", arg, o->projwin) < 0)
 			return -1;
@@ -480,6 +520,10 @@ static int check_combinations(const struct options *o)
 		error_set("-of EXR: EXR output is Float32 (drop -ot)");
 		return -1;
 	}
+	if (o->has_outsize && o->has_tr) {
+		error_set("-outsize and -tr: choose one");
+		return -1;
+	}
 	if (o->focus_radius > 0 && !o->has_focus) {
 		error_set("--focus-radius: needs --focus");
 		return -1;
@@ -510,10 +554,19 @@ static int check_combinations(const struct options *o)
 	return 0;
 }
 
-static bool is_window_option(const char *a)
+/* How many values an option takes, when more than one (gdal_translate's
+ * and gdalwarp's habit), else 0. */
+static int option_values(const char *a)
 {
-	return strcmp(a, "-srcwin") == 0 || strcmp(a, "--srcwin") == 0 ||
-	       strcmp(a, "-projwin") == 0 || strcmp(a, "--projwin") == 0;
+	if (*a == '-')
+		a++;
+	if (*a == '-')
+		a++;
+	if (strcmp(a, "srcwin") == 0 || strcmp(a, "projwin") == 0)
+		return 4;
+	if (strcmp(a, "outsize") == 0 || strcmp(a, "tr") == 0)
+		return 2;
+	return 0;
 }
 
 /* -srcwin and -projwin take four values, as in gdal_translate; getopt
@@ -538,19 +591,24 @@ static char **join_windows(int *argc, char **argv, char ***values)
 			break;
 		}
 		out[n++] = argv[i];
-		if (!is_window_option(argv[i]) || i + 4 >= *argc)
+		int nvals = option_values(argv[i]);
+		if (nvals == 0 || i + nvals >= *argc)
 			continue;
-		size_t len = 4;
-		for (int k = 1; k <= 4; k++)
+		size_t len = (size_t)nvals;
+		for (int k = 1; k <= nvals; k++)
 			len += strlen(argv[i + k]);
 		char *j = malloc(len);
 		if (!j)
 			continue;
-		snprintf(j, len, "%s,%s,%s,%s", argv[i + 1], argv[i + 2],
-		         argv[i + 3], argv[i + 4]);
+		j[0] = '\0';
+		for (int k = 1; k <= nvals; k++) {
+			strcat(j, argv[i + k]);
+			if (k < nvals)
+				strcat(j, ",");
+		}
 		out[n++] = j;
 		(*values)[nv++] = j;
-		i += 4;
+		i += nvals;
 	}
 	out[n] = NULL;
 	*argc = n;

@@ -39,6 +39,9 @@ struct options {
 	bool has_srcwin, has_projwin;
 	int srcwin[4];              /* x y w h */
 	double projwin[4];          /* ulx uly lrx lry */
+	bool has_outsize, has_tr;
+	int outsize[2];             /* W H, one may be 0 */
+	double tr[2];               /* XRES YRES, CRS units */
 	char **joined;              /* argv with window values joined (owned) */
 	char **joined_values;       /* the joined strings in it (owned) */
 };

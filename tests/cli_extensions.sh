@@ -174,6 +174,59 @@ sys.exit(0 if np.all(a == 0.5) else 1)" "$WORK/k0.tif" &&
 "$EXSHADE" --explain "$DEM" | grep -q 'attention' &&
 	bad "attention listed without --focus" || ok "no attention pass without --focus"
 
+# --- output resolution: -outsize and -tr average the full render down
+cat > "$WORK/down.py" << 'EOF'
+import sys
+import numpy as np
+from osgeo import gdal
+full = gdal.Open(sys.argv[1]).ReadAsArray().astype(np.float64)
+ds = gdal.Open(sys.argv[2]); got = ds.ReadAsArray().astype(np.float64)
+H, W = full.shape; h, w = got.shape
+def weights(n, m):            # m output cells over n input cells, by area
+    s = n / m; A = np.zeros((m, n))
+    for x in range(n):
+        for j in range(m):
+            A[j, x] = max(0.0, min(x + 1, (j + 1) * s) - max(x, j * s))
+    return A
+Wy, Wx = weights(H, h), weights(W, w)
+ok = np.isfinite(full)
+num = Wy @ np.where(ok, full, 0) @ Wx.T
+den = Wy @ ok.astype(np.float64) @ Wx.T
+want = np.where(den > 0, num / np.where(den > 0, den, 1), np.nan)
+same_nan = np.array_equal(np.isnan(want), np.isnan(got))
+err = np.nanmax(np.abs(want - got))
+print("%d x %d from %d x %d, max difference %.2g, nodata %s" %
+      (w, h, W, H, err, "the same" if same_nan else "DIFFERS"))
+sys.exit(0 if same_nan and err <= 2e-6 else 1)
+EOF
+"$EXSHADE" -q -ot Float32 "$DEM" "$WORK/full.tif"
+gdal_translate -q -a_nodata 0 "$DEM" "$WORK/holes.tif"
+"$EXSHADE" -q -ot Float32 "$WORK/holes.tif" "$WORK/hfull.tif"
+for args in "64 64" "100 0" "37 211"; do
+	"$EXSHADE" -q -ot Float32 -outsize $args "$DEM" "$WORK/down.tif" &&
+	"$PYTHON" "$WORK/down.py" "$WORK/full.tif" "$WORK/down.tif" > "$WORK/d.out" &&
+		ok "-outsize $args: the full render averaged down by area ($(cat "$WORK/d.out"))" ||
+		bad "-outsize $args: $(cat "$WORK/d.out" 2> /dev/null)"
+done
+"$EXSHADE" -q -ot Float32 -outsize 50 60 "$WORK/holes.tif" "$WORK/down.tif" &&
+"$PYTHON" "$WORK/down.py" "$WORK/hfull.tif" "$WORK/down.tif" > "$WORK/d.out" &&
+	ok "-outsize 50 60 with nodata: valid pixels only, nodata where none ($(cat "$WORK/d.out"))" ||
+	bad "-outsize with nodata: $(cat "$WORK/d.out" 2> /dev/null)"
+"$EXSHADE" -q -ot Float32 -tr 40 40 "$DEM" "$WORK/tr.tif"
+"$EXSHADE" -q -ot Float32 -outsize 64 64 "$DEM" "$WORK/os.tif"
+check "-tr 40 40 on 10 m pixels = -outsize 64 64" "$TOOLS/rastercmp" -e 0 "$WORK/os.tif" "$WORK/tr.tif"
+gdalinfo "$WORK/tr.tif" | grep -q 'Pixel Size = (40.000000000000000,-40.000000000000000)' &&
+	gdalinfo "$WORK/tr.tif" | grep -q 'Origin = (500000.000000000000000,5002560.000000000000000)' &&
+	ok "-tr: the geotransform is the window's at the new pixel size" || bad "-tr: geotransform"
+"$EXSHADE" -q -outsize 64 64 --colormap gooch -alpha -srcwin 0 0 128 128 "$WORK/holes.tif" "$WORK/c.tif" &&
+	gdalinfo "$WORK/c.tif" | grep -q 'Size is 64, 64' && gdalinfo "$WORK/c.tif" | grep -q 'Pixel Size = (20.0' &&
+	ok "-outsize with a colour map, alpha and -srcwin" || bad "-outsize with colour and -srcwin"
+expect_error "-outsize larger than the window" 1 "larger than the 256 x 256 window" -- -outsize 300 300 "$DEM" "$WORK/e.tif"
+expect_error "-outsize 0 0" 2 "-outsize: 0 0 is no size" -- -outsize 0 0 "$DEM" "$WORK/e.tif"
+expect_error "-tr 0" 2 "-tr: the resolution must be greater than 0" -- -tr 0 5 "$DEM" "$WORK/e.tif"
+expect_error "-outsize and -tr" 2 "choose one" -- -outsize 5 5 -tr 40 40 "$DEM" "$WORK/e.tif"
+expect_error "-outsize 2.5" 2 "-outsize: 2.5 is not a whole number" -- -outsize 2.5 4 "$DEM" "$WORK/e.tif"
+
 # --- errors
 expect_error "--focus not X,Y" 2 "--focus: '12' is not X,Y" -- --focus 12 "$DEM" "$WORK/e.tif"
 expect_error "--focus text" 2 "--focus: 'a' is not a number" -- --focus a,3 "$DEM" "$WORK/e.tif"
