@@ -62,38 +62,55 @@ static void balanced(struct tiles *c, int raster_w, int raster_h, int ww,
 	     halo, bpp, band);
 }
 
-void tiles_plan(int raster_w, int raster_h, int ww, int wh, int halo,
-                double bpp, double band, double mem, double sec_per_px,
-                struct tiles *t)
+/* The cheapest tiling whose peak is at most LIMIT (any when LIMIT <= 0)
+ * into BEST; false when none is.  LEAST gets the one that needs the least
+ * memory.  Full-width strips, then square tiles, from small to as large
+ * as fits, in steps of about 10 %. */
+static bool cheapest(int raster_w, int raster_h, int ww, int wh, int halo,
+                     double bpp, double band, double limit, double sec_per_px,
+                     struct tiles *best, struct tiles *least)
 {
-	/* The cheapest tiling that fits in MEM; when none does (a halo too
-	 * wide for the limit), the one that needs the least memory. */
-	fill(t, raster_w, raster_h, ww, wh, ww, wh, halo, bpp, band);
-	bool fits = !(mem > 0 && t->peak > mem);
-	double best_cost = fits ? cost(t, ww, wh, sec_per_px) : INFINITY;
-	struct tiles best = *t, least = *t;
-	/* Full-width strips, then square tiles, from small to as large as
-	 * fits, in steps of about 10 %. */
+	struct tiles c;
+	fill(&c, raster_w, raster_h, ww, wh, ww, wh, halo, bpp, band);
+	*least = c;
+	bool found = !(limit > 0 && c.peak > limit);
+	double best_cost = found ? cost(&c, ww, wh, sec_per_px) : INFINITY;
+	*best = c;
 	for (int shape = 0; shape < 2; shape++) {
 		int top = ww > wh ? ww : wh;
 		for (double core = MIN_CORE; ; core *= 1.1) {
 			int th = core > wh ? wh : (int)core;
 			int tw = shape == 0 ? ww : core > ww ? ww : (int)core;
-			struct tiles c;
 			balanced(&c, raster_w, raster_h, ww, wh, tw, th, halo, bpp, band);
-			if (c.peak < least.peak)
-				least = c;
-			if (mem > 0 && c.peak > mem)
+			if (c.peak < least->peak)
+				*least = c;
+			if (limit > 0 && c.peak > limit)
 				break;          /* larger tiles need more */
 			double k = cost(&c, ww, wh, sec_per_px);
 			if (k < best_cost) {
 				best_cost = k;
-				best = c;
-				fits = true;
+				*best = c;
+				found = true;
 			}
 			if ((th >= wh && tw >= ww) || core > top)
 				break;
 		}
 	}
-	*t = fits ? best : least;
+	return found;
+}
+
+void tiles_plan(int raster_w, int raster_h, int ww, int wh, int halo,
+                double bpp, double band, double mem, double sec_per_px,
+                struct tiles *t)
+{
+	/* The cheapest tiling that fits in MEM; when none does (a halo too
+	 * wide for the limit), the cheapest of those that need at most twice
+	 * the least memory possible (the very least would recompute its halo
+	 * hundreds of times). */
+	struct tiles least;
+	if (cheapest(raster_w, raster_h, ww, wh, halo, bpp, band, mem, sec_per_px,
+	             t, &least))
+		return;
+	cheapest(raster_w, raster_h, ww, wh, halo, bpp, band, 2.0 * least.peak,
+	         sec_per_px, t, &least);
 }

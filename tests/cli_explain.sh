@@ -39,7 +39,8 @@ for m in 96 192 512; do
 		ok "explain: -n 13 --mem-limit ${m}M plans $(mib "$WORK/p") MiB of tiles (budget $budget)" ||
 		bad "explain: -n 13 --mem-limit ${m}M plans $(mib "$WORK/p") MiB, over $budget"
 done
-"$EXSHADE" -q -n 13 --mem-limit 16M "$WORK/f.tif" "$WORK/o.tif" 2> "$WORK/err"
+"$TOOLS/../samples/make-sample" fractal "$WORK/f600.tif" 600
+"$EXSHADE" -q -n 13 --mem-limit 16M "$WORK/f600.tif" "$WORK/o.tif" 2> "$WORK/err"
 grep -q '^exshade: warning: --mem-limit 16 MiB is too small for tiles with a halo' "$WORK/err" &&
 	ok "a --mem-limit no tiling fits: a warning with the memory used" ||
 	bad "no warning for a --mem-limit too small: $(cat "$WORK/err")"
