@@ -93,23 +93,33 @@ struct sink {
 	int bands;
 };
 
-static int block_sink(void *data, int x, int y, int w, int h,
-                      const float *c, size_t stride, size_t plane)
+/* The composed bands of a W x H block into the sink's scratch, grown as
+ * needed; false when out of memory. */
+static bool composed(struct sink *s, const float *c, size_t stride,
+                     size_t plane, int w, int h)
 {
-	struct sink *s = data;
-	if (compose_is_identity(s->compose))
-		return output_write_block(s->out, x, y, w, h, c, stride, plane);
 	size_t n = (size_t)w * (size_t)h * (size_t)s->bands;
 	if (n > s->cap) {
 		free(s->scratch);
 		s->cap = 0;
 		if (!(s->scratch = malloc(n * sizeof(float)))) {
 			error_set("out of memory");
-			return -1;
+			return false;
 		}
 		s->cap = n;
 	}
 	compose_block(s->compose, c, stride, plane, w, h, s->scratch);
+	return true;
+}
+
+static int block_sink(void *data, int x, int y, int w, int h,
+                      const float *c, size_t stride, size_t plane)
+{
+	struct sink *s = data;
+	if (compose_is_identity(s->compose))
+		return output_write_block(s->out, x, y, w, h, c, stride, plane);
+	if (!composed(s, c, stride, plane, w, h))
+		return -1;
 	return output_write_block(s->out, x, y, w, h, s->scratch, (size_t)w,
 	                          (size_t)w * (size_t)h);
 }
@@ -133,17 +143,8 @@ static int row_down(void *data, int y, const float *c, size_t plane)
 	struct sink *s = r->sink;
 	if (compose_is_identity(s->compose))
 		return overview_row(r->ov, y, c, plane, write_down, s->out);
-	size_t n = (size_t)r->ww * (size_t)s->bands;
-	if (n > s->cap) {
-		free(s->scratch);
-		s->cap = 0;
-		if (!(s->scratch = malloc(n * sizeof(float)))) {
-			error_set("out of memory");
-			return -1;
-		}
-		s->cap = n;
-	}
-	compose_block(s->compose, c, plane, plane, r->ww, 1, s->scratch);
+	if (!composed(s, c, plane, plane, r->ww, 1))
+		return -1;
 	return overview_row(r->ov, y, s->scratch, (size_t)r->ww, write_down,
 	                    s->out);
 }
