@@ -266,6 +266,19 @@ int opt_integer(const char *option, const char *text, long lo, long hi,
 }
 
 
+/* A number in (0, HI]. */
+static int positive(const char *option, const char *text, double hi,
+                    double *out)
+{
+	if (opt_number(option, text, 0, hi, out) < 0)
+		return -1;
+	if (*out <= 0) {
+		error_set("%s: must be greater than 0", option);
+		return -1;
+	}
+	return 0;
+}
+
 static int take(int id, const char *arg, struct options *o)
 {
 	switch (id) {
@@ -290,33 +303,15 @@ static int take(int id, const char *arg, struct options *o)
 	case O_ALT:
 		return opt_number("-alt", arg, 0, 90, &o->altitude);
 	case O_ZFACTOR:
-		if (opt_number("-z", arg, 0, BIG, &o->zfactor) < 0)
-			return -1;
-		if (o->zfactor <= 0) {
-			error_set("-z: must be greater than 0");
-			return -1;
-		}
-		return 0;
+		return positive("-z", arg, BIG, &o->zfactor);
 	case O_SCALE:
-		if (opt_number("-s", arg, 0, BIG, &o->scale) < 0)
-			return -1;
-		if (o->scale <= 0) {
-			error_set("-s: must be greater than 0");
-			return -1;
-		}
-		return 0;
+		return positive("-s", arg, BIG, &o->scale);
 	case O_EXAG:
 		return opt_number("-a", arg, 0, BIG, &o->exaggeration);
 	case O_SCALES:
 		return opt_integer("-n", arg, 1, XS_MAX_SCALES, &o->scales);
 	case O_SIGMA:
-		if (opt_number("--sigma", arg, 0, 1e6, &o->sigma) < 0)
-			return -1;
-		if (o->sigma <= 0) {
-			error_set("--sigma: must be greater than 0");
-			return -1;
-		}
-		return 0;
+		return positive("--sigma", arg, 1e6, &o->sigma);
 	case O_POWER:
 		return opt_number("-p", arg, -10, 10, &o->power);
 	case O_CONTRAST:
@@ -416,13 +411,7 @@ static int take(int id, const char *arg, struct options *o)
 		return 0;
 	case O_GAMMA:
 		o->has_gamma = true;
-		if (opt_number("--gamma", arg, 0, 1e6, &o->gamma) < 0)
-			return -1;
-		if (o->gamma <= 0) {
-			error_set("--gamma: must be greater than 0");
-			return -1;
-		}
-		return 0;
+		return positive("--gamma", arg, 1e6, &o->gamma);
 	case O_BLEND:
 		o->has_blend = true;
 		if (strcmp(arg, "multiply") == 0)
@@ -454,13 +443,7 @@ static int take(int id, const char *arg, struct options *o)
 	case O_PRINCIPAL:
 		return opt_number("--principal", arg, 0, 1e6, &o->principal);
 	case O_FOCUS_RADIUS:
-		if (opt_number("--focus-radius", arg, 0, BIG, &o->focus_radius) < 0)
-			return -1;
-		if (o->focus_radius <= 0) {
-			error_set("--focus-radius: must be greater than 0");
-			return -1;
-		}
-		return 0;
+		return positive("--focus-radius", arg, BIG, &o->focus_radius);
 	case O_LAYERS:
 		o->layers = true;
 		return 0;

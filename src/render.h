@@ -50,7 +50,8 @@ struct render_job {
 	/* Principal-direction light adjustment (principal.h): the strength S
 	 * (s = S sigma_i^2, sigma_i in ground units); 0 for none. */
 	double principal;
-	/* Attention (attention.h): NULL for none.  Prepared by render_run. */
+	/* Attention (attention.h): NULL for none; its band radii are set per
+	 * render from the scales. */
 	const struct attention *attention;
 	/* Heights: the whole raster in memory (Z, row-major, NaN = nodata),
 	 * or READ when Z is NULL. */
