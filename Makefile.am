@@ -99,6 +99,7 @@ fuzz:
 		$(srcdir)/src/error.c -lm
 	cp $(srcdir)/tests/fuzz/corpus/options/* tests/fuzz/run/options/
 	cp $(srcdir)/tests/fuzz/corpus/colormap/* tests/fuzz/run/colormap/
+	cp $(srcdir)/tests/fuzz/corpus/render/* tests/fuzz/run/render/
 	for i in 0 1 2 3 4 5 6 7; do \
 		awk -v s=$$i 'BEGIN { srand(s); for (k = 0; k < 16 + 4 * 64; k++) printf "%c", int(rand() * 256) }' \
 			> tests/fuzz/run/render/seed$$i; done

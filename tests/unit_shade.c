@@ -245,6 +245,38 @@ static void case_methods(void)
 	CASE_END("flat pixel, alt 30: lambert 0.5, cosine 0.75, toon a 1.5 "
 	         "0.875");
 
+	/* Near-vertical slopes straight towards or away from a horizon
+	 * light: n0 . l rounds to just outside [-1, 1] (found by fuzzing);
+	 * every single-pixel method still gives c in [0, 1]. */
+	CASE_BEGIN();
+	int bad = 0;
+	for (int az = 0; az < 360; az += 5)
+		for (int alt = 0; alt <= 90; alt += 30)
+			for (double g = 1; g < 1e12; g *= 3.7) {
+				double zz[4][2];
+				shade_light(az, alt, p.l);
+				for (int q = 0; q < 4; q++) {   /* along, across */
+					double s = q & 1 ? -g : g;
+					zz[q][0] = q & 2 ? -s * p.l[1] : s * p.l[0];
+					zz[q][1] = q & 2 ? s * p.l[0] : s * p.l[1];
+				}
+				for (int mi = 0; shade_methods[mi]; mi++) {
+					const struct shade_method *m = shade_methods[mi];
+					if (!m->pixel)
+						continue;
+					for (int q = 0; q < 4; q++) {
+						double c = m->pixel(zz[q][0], zz[q][1], &p);
+						if (!(c >= 0 && c <= 1) && bad++ < 5)
+							fprintf(stderr, "  %s az %d alt %d slope %g: "
+							        "c = %.17g\n", m->name, az, alt, g, c);
+					}
+				}
+			}
+	p.a = 30;
+	CHECK_INT(bad, 0);
+	CASE_END("steep slopes along a horizon light: c in [0, 1] for every "
+	         "single-pixel method");
+
 	CASE_BEGIN();
 	CHECK_NEAR(shade_clamp(2, -1, 1), 1, 0);
 	CHECK_NEAR(shade_clamp(-3, -1, 1), -1, 0);
