@@ -40,3 +40,13 @@ for f in focus principal; do
 done
 convert "$tmp/focus.png" "$tmp/principal.png" +append "$top/doc/extensions.png"
 echo "wrote doc/extensions.png from $dem"
+
+# Peer methods in one tool: gdaldem's multidirectional and igor, and
+# mean-curvature shading (the paper's Figure 13).
+for m in multidirectional igor curvature; do
+	"$top/exshade" -q -m $m "$dem" "$tmp/$m.tif"
+	gdal_translate -q -of PNG "$tmp/$m.tif" "$tmp/$m.png"
+done
+convert "$tmp/multidirectional.png" "$tmp/igor.png" "$tmp/curvature.png" +append \
+	"$top/doc/peers.png"
+echo "wrote doc/peers.png from $dem"

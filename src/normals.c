@@ -38,21 +38,18 @@ void normals_extrapolate_row(const float *edge, const float *inner, int w,
 		padded[c] = extrapolate(edge[c], inner[c]);
 }
 
-/* One cell by the general rule (corner columns, NaN neighbours). */
-static void cell(const float *up, const float *mid, const float *down,
-                 int c, int w, bool corner_rows, bool left, bool right,
-                 double inv8dx, double inv8dy, double *zx, double *zy)
+/* The 3x3 window of cell C by the general rule (corner columns, NaN
+ * neighbours replaced by the centre); false at a NaN centre. */
+static bool window(const float *up, const float *mid, const float *down,
+                   int c, int w, bool corner_rows, bool left, bool right,
+                   double win[9])
 {
 	double e = mid[c + 1];
-	if (isnan(e)) {
-		*zx = *zy = NAN;
-		return;
-	}
-	double win[9] = {
-		up[c], up[c + 1], up[c + 2],
-		mid[c], e, mid[c + 2],
-		down[c], down[c + 1], down[c + 2],
-	};
+	if (isnan(e))
+		return false;
+	const float *row[3] = { up, mid, down };
+	for (int k = 0; k < 9; k++)
+		win[k] = row[k / 3][c + k % 3];
 	/* gdaldem's corner rule: the missing column is the centre one. */
 	if (corner_rows) {
 		if (c == 0 && left)
@@ -63,6 +60,19 @@ static void cell(const float *up, const float *mid, const float *down,
 	for (int k = 0; k < 9; k++)
 		if (isnan(win[k]))
 			win[k] = e;
+	return true;
+}
+
+/* One cell by the general rule. */
+static void cell(const float *up, const float *mid, const float *down,
+                 int c, int w, bool corner_rows, bool left, bool right,
+                 double inv8dx, double inv8dy, double *zx, double *zy)
+{
+	double win[9];
+	if (!window(up, mid, down, c, w, corner_rows, left, right, win)) {
+		*zx = *zy = NAN;
+		return;
+	}
 	normals_horn(win, inv8dx, inv8dy, zx, zy);
 }
 
@@ -111,4 +121,30 @@ void normals_row(const float *up, const float *mid, const float *down,
 		cell(up, mid, down, w - 1, w, corner_rows, left, right, inv8dx,
 		     inv8dy, &zx[w - 1], &zy[w - 1]);
 	inner(up, mid, down, w, inv8dx, inv8dy, zx, zy);
+}
+
+double normals_mean_curvature(const double win[9], double zfactor, double dx,
+                              double dy)
+{
+	double zx, zy;
+	normals_horn(win, zfactor / (8 * dx), zfactor / (8 * dy), &zx, &zy);
+	double zxx = zfactor * (win[3] - 2 * win[4] + win[5]) / (dx * dx);
+	double zyy = zfactor * (win[1] - 2 * win[4] + win[7]) / (dy * dy);
+	double zxy = zfactor * (win[2] + win[6] - win[0] - win[8]) / (4 * dx * dy);
+	double g = 1 + zx * zx + zy * zy;
+	double h = ((1 + zy * zy) * zxx - 2 * zx * zy * zxy + (1 + zx * zx) * zyy) /
+	           (2 * g * sqrt(g));
+	return h * sqrt(dx * dy);
+}
+
+void normals_curvature_row(const float *up, const float *mid,
+                           const float *down, int w, bool top, bool bottom,
+                           bool left, bool right, double zfactor, double dx,
+                           double dy, double *hl)
+{
+	for (int c = 0; c < w; c++) {
+		double win[9];
+		hl[c] = window(up, mid, down, c, w, top || bottom, left, right, win)
+		        ? normals_mean_curvature(win, zfactor, dx, dy) : NAN;
+	}
 }

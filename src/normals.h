@@ -43,4 +43,24 @@ static inline void normals_horn(const double win[9], double inv8dx,
 	      inv8dy;
 }
 
+/* The mean curvature H of the surface z times zfactor over one window
+ * (spacings DX, DY), times the cell size sqrt(DX DY): curvature per cell,
+ * dimensionless.  Horn's slopes zx, zy and the second differences
+ *   zxx = (d - 2e + f) / dx^2, zyy = (b - 2e + h) / dy^2,
+ *   zxy = (c + g - a - i) / (4 dx dy)
+ * give H = ((1 + zy^2) zxx - 2 zx zy zxy + (1 + zx^2) zyy)
+ *          / (2 (1 + zx^2 + zy^2)^(3/2)),
+ * positive where the surface is concave (a valley), negative where it is
+ * convex (a ridge). */
+double normals_mean_curvature(const double win[9], double zfactor, double dx,
+                              double dy);
+
+/* normals_mean_curvature() of every cell of a row, with the windows of
+ * normals_row() (the same edge and nodata rules, the same arguments);
+ * NaN at a NaN centre. */
+void normals_curvature_row(const float *up, const float *mid,
+                           const float *down, int w, bool top, bool bottom,
+                           bool left, bool right, double zfactor, double dx,
+                           double dy, double *hl);
+
 #endif

@@ -42,7 +42,7 @@ struct opt_entry {
 static const struct opt_entry table[] = {
 	{ "Shading", "-m, --method", "NAME",
 	  "exaggerated (default), toon, cosine, lambert, multidirectional, "
-	  "combined or igor",
+	  "combined, igor or curvature",
 	  { "method" }, O_METHOD },
 	{ NULL, "-az, --azimuth", "DEG",
 	  "light azimuth, clockwise from north (default 315)",
@@ -51,7 +51,8 @@ static const struct opt_entry table[] = {
 	  "light altitude above the horizon, 0..90 (default 45)",
 	  { "alt", "altitude" }, O_ALT },
 	{ NULL, "-a, --exaggeration", "A",
-	  "soft-toon gain a, >= 0 (default 30)", { "exaggeration" }, O_EXAG },
+	  "soft-toon gain a, >= 0 (default 30; 3 for -m curvature)",
+	  { "exaggeration" }, O_EXAG },
 	{ NULL, "-n, --scales", "N",
 	  "number of smoothing scales b, 1..16 (default: from the raster size)",
 	  { "scales" }, O_SCALES },
@@ -285,7 +286,8 @@ static int take(int id, const char *arg, struct options *o)
 	case O_METHOD:
 		if (!shade_find(arg)) {
 			error_set("-m: unknown method '%s' (exaggerated, toon, cosine, "
-			          "lambert, multidirectional, combined, igor)", arg);
+			          "lambert, multidirectional, combined, igor, curvature)",
+			          arg);
 			return -1;
 		}
 		o->method = arg;
@@ -307,6 +309,7 @@ static int take(int id, const char *arg, struct options *o)
 	case O_SCALE:
 		return positive("-s", arg, BIG, &o->scale);
 	case O_EXAG:
+		o->has_exaggeration = true;
 		return opt_number("-a", arg, 0, BIG, &o->exaggeration);
 	case O_SCALES:
 		return opt_integer("-n", arg, 1, XS_MAX_SCALES, &o->scales);
@@ -661,6 +664,10 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 		msg_error("%s", error_message());
 		return OPT_EXIT_USAGE;
 	}
+	/* Curvature per cell is a few hundredths on rough 30-90 m DEMs: 30
+	 * would saturate most of them. */
+	if (!o->has_exaggeration && strcmp(o->method, "curvature") == 0)
+		o->exaggeration = 3;
 	return OPT_RUN;
 }
 

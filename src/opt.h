@@ -12,6 +12,7 @@ struct options {
 	double azimuth, altitude, zfactor;
 	double scale;               /* 0: from the CRS */
 	double exaggeration;        /* a */
+	bool has_exaggeration;
 	int scales;                 /* b; 0: from the raster size */
 	double sigma, power, contrast;
 	int band;

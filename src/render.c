@@ -71,10 +71,11 @@ static void copy_heights(const struct region *r, int cx, int cy, int cw,
 		       sizeof(float) * (size_t)cw);
 }
 
-/* Scratch of one thread computing slopes: 3 padded rows, one row out. */
+/* Scratch of one thread computing slopes: 3 padded rows, one row out
+ * (and the mean curvature per cell, for a method that uses it). */
 struct slopes {
 	float *rows;
-	double *zx, *zy;
+	double *zx, *zy, *hl;
 };
 
 static int slopes_open(struct slopes *s, int w)
@@ -83,10 +84,12 @@ static int slopes_open(struct slopes *s, int w)
 	s->rows = malloc(sizeof(float) * pw * 3);
 	s->zx = malloc(sizeof(double) * pw);
 	s->zy = malloc(sizeof(double) * pw);
-	if (!s->rows || !s->zx || !s->zy) {
+	s->hl = malloc(sizeof(double) * pw);
+	if (!s->rows || !s->zx || !s->zy || !s->hl) {
 		free(s->rows);
 		free(s->zx);
 		free(s->zy);
+		free(s->hl);
 		error_set("out of memory");
 		return -1;
 	}
@@ -98,6 +101,7 @@ static void slopes_close(struct slopes *s)
 	free(s->rows);
 	free(s->zx);
 	free(s->zy);
+	free(s->hl);
 }
 
 /* Progress over the whole render: tiles done plus the part of this one. */
@@ -190,6 +194,10 @@ static void slopes_row(const struct region *r, struct slopes *s, int y)
 	normals_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
 	            g->x0 + g->w == g->raster_w, j->zfactor / (8.0 * j->dx[Y]),
 	            j->zfactor / (8.0 * j->dy[Y]), s->zx, s->zy);
+	if (j->method->curved)
+		normals_curvature_row(up, mid, down, g->w, Y == 0, Y == H - 1,
+		                      g->x0 == 0, g->x0 + g->w == g->raster_w,
+		                      j->zfactor, j->dx[Y], j->dy[Y], s->hl);
 }
 
 static int region_open(struct region *r, const struct render_job *job,
@@ -229,7 +237,9 @@ static int region_single(struct region *r, int cx, int cy, int cw, int ch,
 			for (int x = 0; x < cw; x++) {
 				double zx = s.zx[cx + x], zy = s.zy[cx + x];
 				o[x] = isnan(zx) ? NAN
-				                 : (float)j->method->pixel(zx, zy, sp);
+				       : j->method->curved
+				       ? (float)j->method->curved(zx, zy, s.hl[cx + x], sp)
+				       : (float)j->method->pixel(zx, zy, sp);
 			}
 		}
 		if ((y % 256 == 255) && report(pr, (y + 1.0) / ch) < 0) {
