@@ -22,7 +22,7 @@ libexshade_a_SOURCES = \
 	src/plan.h src/plan.c \
 	src/shade.h src/shade.c src/shade_lambert.c src/shade_cosine.c \
 	src/shade_toon.c src/shade_exaggerated.c src/shade_multidirectional.c \
-	src/shade_combined.c src/shade_igor.c \
+	src/shade_combined.c src/shade_igor.c src/shade_curvature.c \
 	src/smooth.h src/smooth.c src/gauss.h src/gauss.c src/smooth_exact.c \
 	src/smooth_pyramid.h src/smooth_pyramid.c src/smooth_recursive.c \
 	src/tiles.h src/tiles.c src/render.h src/render.c \
@@ -83,7 +83,7 @@ FUZZ_FLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=un
 FUZZ_CORE = src/error.c src/mem.c src/normals.c src/plan.c src/shade.c \
 	src/shade_lambert.c src/shade_cosine.c src/shade_toon.c \
 	src/shade_exaggerated.c src/shade_multidirectional.c src/shade_combined.c \
-	src/shade_igor.c src/smooth.c src/gauss.c src/smooth_exact.c \
+	src/shade_igor.c src/shade_curvature.c src/smooth.c src/gauss.c src/smooth_exact.c \
 	src/smooth_pyramid.c src/smooth_recursive.c src/tiles.c src/render.c src/attention.c src/principal.c
 fuzz:
 	mkdir -p tests/fuzz/bin tests/fuzz/run/options tests/fuzz/run/render \
