@@ -57,8 +57,11 @@ void explain_print(const struct options *o, const struct dem *d,
 	printf("heights    times z factor %g\n", job->zfactor);
 	const double *l = job->shade.l;
 	printf("method     %s: %s\n", job->method->name, job->method->summary);
-	printf("light      azimuth %g, altitude %g: l = (%.6f, %.6f, %.6f)\n",
-	       o->azimuth, o->altitude, l[0], l[1], l[2]);
+	if (job->method->curved)
+		printf("gain       a = %g (the light is not used)\n", job->shade.a);
+	else
+		printf("light      azimuth %g, altitude %g: l = (%.6f, %.6f, %.6f)\n",
+		       o->azimuth, o->altitude, l[0], l[1], l[2]);
 	if (job->lights == 2) {
 		const double *l2 = job->shade2.l;
 		printf("light 2    azimuth %g, altitude %g: l = (%.6f, %.6f, %.6f)\n",
@@ -97,7 +100,8 @@ void explain_print(const struct options *o, const struct dem *d,
 	}
 	/* The passes over each tile, in order. */
 	int lights = job->lights == 2 ? 2 : 1;
-	printf("passes     slopes (Horn) once\n");
+	printf("passes     slopes (Horn)%s once\n",
+	       job->method->curved ? " and second differences" : "");
 	if (job->method->multiscale) {
 		int scales = 0, terms = 0;
 		for (int i = 1; i <= job->shade.b; i++) {

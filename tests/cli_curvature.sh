@@ -188,6 +188,16 @@ else
 	bad "curvature's default gain is not 3"
 fi
 
+# --explain: the gain, no light, the second differences
+"$EXSHADE" --explain -m curvature "$SAMPLES/radial-hill.tif" > "$WORK/explain" 2>&1
+if grep -q '^gain       a = 3 (the light is not used)$' "$WORK/explain" &&
+   grep -q '^passes     slopes (Horn) and second differences once$' "$WORK/explain" &&
+   ! grep -q '^light' "$WORK/explain"; then
+	ok "--explain -m curvature: gain 3, no light, second differences"
+else
+	bad "--explain -m curvature:"; sed 's/^/    /' "$WORK/explain"
+fi
+
 # --- the options that do not apply are refused
 expect_error "curvature --principal" 2 "multiscale" -- -m curvature --principal 1 "$SAMPLES/radial-hill.tif" "$WORK/e.tif"
 
