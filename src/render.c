@@ -359,6 +359,21 @@ bool render_scale_needed(const struct shade_params *p, int i)
 	return p->k[i - 1] != 0 || p->k[i] != 0;
 }
 
+bool render_reuses_base(const struct render_job *job)
+{
+	const struct smooth_method *sm = job->smooth;
+	int b = job->shade.b;
+	if (!sm->frees_base || !sm->prepare)
+		return false;
+	double sigma[XS_MAX_SCALES + 1];
+	for (int i = 0; i <= b; i++) {
+		sigma[i] = plan_sigma(i, job->sigma1);
+		if (i > 0 && !render_scale_needed(&job->shade, i))
+			return false;
+	}
+	return sm->frees_base(sigma, b, job->w, job->h);
+}
+
 static int region_multiscale(struct region *r, int cx, int cy, int cw,
                              int ch, float *band, size_t bstride,
                              size_t bplane, struct progress *pr)
@@ -379,9 +394,10 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	for (int i = 0; i <= b; i++)
 		sigma[i] = plan_sigma(i, job->sigma1);
 
+	bool reuse = render_reuses_base(job);
 	if (field_alloc(&base, n, r->holes) < 0 ||
 	    field_alloc(&fa, n, r->holes) < 0 ||
-	    field_alloc(&fb, n, r->holes) < 0 ||
+	    (!reuse && field_alloc(&fb, n, r->holes) < 0) ||
 	    !(sum[0] = mem_calloc(n * sizeof(float))) ||
 	    (pl.lights == 2 && !(sum[1] = mem_calloc(n * sizeof(float)))) ||
 	    ((pl.layers >= 0 || job->attention) &&
@@ -391,7 +407,8 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	      !(norm = mem_calloc(sizeof(float) * (size_t)cw * ch)))) ||
 	    !(state = sm->start(g, sigma, b)))
 		goto cleanup;
-	if (base_field(r, &base) < 0 || report(pr, done) < 0)
+	if (base_field(r, &base) < 0 || (reuse && sm->prepare(state, &base) < 0) ||
+	    report(pr, done) < 0)
 		goto cleanup;
 	/* Layers start at 0: a band that is not shaded (no weight, or none
 	 * on this tile) is a layer of zeros. */
@@ -408,7 +425,8 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			                    dist + (size_t)y * cw);
 	}
 
-	/* Two live scales: PREV = n_i and CUR = n_{i+1}, then swap. */
+	/* Two live scales: PREV = n_i and CUR = n_{i+1}, then swap; BASE
+	 * stays n_0 for later scales, or (REUSE) takes n_2 after band 0. */
 	const struct field *prev = &base;
 	struct field *cur = &fa, *spare = &fb;
 	bool have_prev = true;     /* PREV is n_{i-1} (not skipped) */
@@ -484,7 +502,8 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			error_set("out of memory");
 			goto cleanup;
 		}
-		struct field *next = prev == &base ? spare : (struct field *)prev;
+		struct field *next = prev == &base && !reuse ? spare
+		                                            : (struct field *)prev;
 		prev = cur;
 		cur = next;
 		have_prev = true;
@@ -551,14 +570,15 @@ static double bytes_per_px(const struct render_job *job)
 	double common = 4.0 + (job->block_sink ? 4.0 * planes_of(job).n : 0.0);
 	if (!job->method->multiscale)
 		return common;
-	/* base, two live scales (2 channels, 3 with holes), sum, and the
-	 * pyramid's scratch: level 1 over the region and its margin, its
-	 * reduce and upsample buffers and the coarser levels, about 3.5
-	 * planes in all (measured, on 2884^2 regions). */
-	double ch = job->holes ? 3 : 2;
+	/* base and two live scales (2 channels, 3 with holes; two fields in
+	 * all when the base's storage is reused), sum, and the pyramid's
+	 * scratch: level 1 over the region and its margin, its reduce and
+	 * upsample buffers and the coarser levels, about 3.5 planes in all
+	 * (measured, on 2884^2 regions). */
+	double ch = job->holes ? 3 : 2, fields = render_reuses_base(job) ? 2 : 3;
 	struct planes pl = planes_of(job);
 	double sums = pl.lights + (pl.layers >= 0 ? 1 : 0); /* and the term */
-	return common + 4.0 * (3 * ch + sums + 3.5);
+	return common + 4.0 * (fields * ch + sums + 3.5);
 }
 
 static int job_halo(const struct render_job *job)

@@ -76,6 +76,12 @@ struct render_job {
  * has a weight (k_{I-1} or k_I not 0); the others are not computed. */
 bool render_scale_needed(const struct shade_params *p, int i);
 
+/* Whether the finest field's storage holds n_2, n_3 .. once band 0 is
+ * shaded (smooth.h, frees_base): every scale computed, in order, and a
+ * smoothing that reads the finest field no more.  The same pixels
+ * either way, in about 2/3 of the fields' memory. */
+bool render_reuses_base(const struct render_job *job);
+
 /* The number of planes delivered per pixel. */
 int render_planes(const struct render_job *job);
 

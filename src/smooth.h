@@ -4,6 +4,7 @@
 #ifndef SMOOTH_H
 #define SMOOTH_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 /* An unnormalised normal field m = (-w zx, -w zy, w) over a W x H grid,
@@ -48,6 +49,14 @@ struct smooth_method {
 	             const struct field *prev, double sigma_prev, double sigma,
 	             const struct rect *need, struct field *out);
 	void (*stop)(void *state);
+	/* Optional, together.  FREES_BASE: whether, once PREPARE has run on
+	 * BASE (before scale 1), scales 2..B read only PREV and the method's
+	 * own state, never BASE, given the scales SIGMA[1..B] on a RW x RH
+	 * raster and every scale computed in order: the renderer may then
+	 * keep n_2, n_3 .. in BASE's storage once band 0 is shaded, and hold
+	 * two full-resolution fields instead of three. */
+	bool (*frees_base)(const double *sigma, int b, int rw, int rh);
+	int (*prepare)(void *state, const struct field *base);
 	/* Relative cost of one scale, for progress. */
 	double (*cost)(double sigma);
 	/* How scale SIGMA is computed on a RW x RH raster, for --explain. */

@@ -385,6 +385,28 @@ static void pyramid_stop(void *state)
 	pyramid_free(state);
 }
 
+/* Scales at full resolution chain from the one before (the first from
+ * BASE); pyramid scales start from level 1, which prepare() makes at
+ * once.  Only a coarse scale too wide for the pyramid on this raster
+ * (blurred exactly from BASE instead) reads BASE later. */
+static bool pyramid_frees_base(const double *sigma, int b, int rw, int rh)
+{
+	for (int i = 2; i <= b; i++) {
+		int L;
+		double r;
+		if (!use_pyramid(sigma[i], rw, rh, &L, &r) && L > 0)
+			return false;
+	}
+	return true;
+}
+
+static int pyramid_prepare(void *state, const struct field *base)
+{
+	struct pyramid *s = state;
+	s->nch = base->w ? 3 : 2;
+	return s->lmax > 0 && s->level == 0 ? pyramid_descend(s, base) : 0;
+}
+
 static double pyramid_cost(double sigma)
 {
 	double r;
@@ -425,6 +447,8 @@ const struct smooth_method smooth_pyramid = {
 	.start = pyramid_start,
 	.scale = pyramid_scale,
 	.stop = pyramid_stop,
+	.frees_base = pyramid_frees_base,
+	.prepare = pyramid_prepare,
 	.cost = pyramid_cost,
 	.describe = pyramid_describe,
 	.halo = pyramid_halo,

@@ -808,6 +808,68 @@ static void case_planes(void)
 	free(dy);
 }
 
+/* The finest field's storage reused for n_2, n_3 .. (the pyramid) gives
+ * the very floats of a render that keeps it: with and without holes, two
+ * lights and the layers, in one tile and in many. */
+static void case_reuse(void)
+{
+	enum { W = 211, H = 157 };
+	static float z[W * H];
+	for (int y = 0; y < H; y++)
+		for (int x = 0; x < W; x++)
+			z[y * W + x] = (float)(60 * sin(0.071 * x) * cos(0.053 * y) +
+			                       0.4 * x + ((x * 7 + y * 3) % 11));
+	double *dx = constant_rows(H, 10), *dy = constant_rows(H, 10);
+	struct smooth_method keep = smooth_pyramid;
+	keep.frees_base = NULL;
+	keep.prepare = NULL;
+	for (int t = 0; t < 4; t++) {
+		CASE_BEGIN();
+		if (t >= 2)
+			for (int y = 60; y < 75; y++)
+				for (int x = 100; x < 130; x++)
+					z[y * W + x] = NAN;
+		struct opts o = defaults("exaggerated");
+		o.b = 9;                /* sigma_9 = 16: pyramid levels 1 to 3 */
+		struct render_job job;
+		make_job(&o, z, W, H, dx, dy, &job);
+		job.smooth = &smooth_pyramid;
+		job.lights = 2;
+		job.shade2 = job.shade;
+		shade_light(45, 45, job.shade2.l);
+		job.layers = true;
+		job.mem_limit = t % 2 ? 256.0 * 1024 : 0;      /* tiles, or one */
+		struct tiles plan;
+		render_plan(&job, &plan);
+		CHECK(t % 2 == 0 || plan.nx * plan.ny > 1, "%d x %d tiles", plan.nx,
+		      plan.ny);
+		CHECK(render_reuses_base(&job), "the pyramid reuses the base");
+		int np = render_planes(&job);
+		size_t n = (size_t)W * H * np;
+		struct collect_planes a = { malloc(sizeof(float) * n), W, H, np, 0 },
+		                      k = { malloc(sizeof(float) * n), W, H, np, 0 };
+		CHECK_INT(render_run(&job, collect_all, &a, NULL, NULL), 0);
+		job.smooth = &keep;
+		CHECK(!render_reuses_base(&job), "without frees_base, no reuse");
+		CHECK_INT(render_run(&job, collect_all, &k, NULL, NULL), 0);
+		size_t diff = 0;
+		for (size_t i = 0; i < n; i++)
+			diff += !((isnan(a.c[i]) && isnan(k.c[i])) || a.c[i] == k.c[i]);
+		CHECK_INT(diff, 0);
+		/* a scale skipped (no weight on bands 3 and 4) keeps the base */
+		job.smooth = &smooth_pyramid;
+		job.shade.k[3] = job.shade.k[4] = 0;
+		CHECK(!render_reuses_base(&job), "a skipped scale: no reuse");
+		free(a.c);
+		free(k.c);
+		CASE_END("pyramid reusing the finest field = keeping it, bit for bit "
+		         "(%s, %s)", t >= 2 ? "holes" : "no holes",
+		         t % 2 ? "tiles" : "one tile");
+	}
+	free(dx);
+	free(dy);
+}
+
 int main(void)
 {
 	case_planes();
@@ -820,5 +882,6 @@ int main(void)
 	case_zfactor();
 	case_row_spacing();
 	case_contract();
+	case_reuse();
 	return unit_exit();
 }
