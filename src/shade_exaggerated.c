@@ -43,13 +43,14 @@ detail_cell(float p0, float q0, float az0, float p1, float q1, float az1,
 	float m1 = p1 * p1 + q1 * q1 + az1 * az1;
 	m0 = m0 > 1e-30f ? m0 : 1e-30f;
 	m1 = m1 > 1e-30f ? m1 : 1e-30f;
-	float i0 = 1.0f / sqrtf(m0), i1 = 1.0f / sqrtf(m1);
-	float nx = p0 * i0, ny = q0 * i0, nz = az0 * i0;
+	float i1 = 1.0f / sqrtf(m1);
 	float sx = p1 * i1, sy = q1 * i1, sz = az1 * i1;
 	float sl = sx * lx + sy * ly + sz * lz;
 	float px = lx - sx * sl, py = ly - sy * sl, pz = lz - sz * sl;
-	float np = nx * px + ny * py + nz * pz;
-	float ci = a * np / sqrtf(px * px + py * py + pz * pz + eps2);
+	/* n_i . p / sqrt(|p|^2 + eps^2) with n_i = m_i / |m_i|: one square
+	 * root for both norms (|p| <= 1, so m0 |p|^2 stays finite). */
+	float mp = p0 * px + q0 * py + az0 * pz;
+	float ci = a * mp / sqrtf(m0 * (px * px + py * py + pz * pz + eps2));
 	ci = ci > -1.0f ? ci : -1.0f;
 	return ci < 1.0f ? ci : 1.0f;
 }
