@@ -39,7 +39,13 @@ static struct head *pool_take(size_t size)
 
 void *mem_alloc(size_t size)
 {
+	/* A pooled buffer's size is rounded up to whole huge pages: the
+	 * buffers of a kind differ by a row or a column from tile to tile (a
+	 * pyramid level's extent depends on the tile's alignment), and would
+	 * otherwise each stay in the pool, unused, for the rest of the run. */
 	if (size >= POOLED) {
+		size = (size + sizeof(struct head) + HUGE_PAGE - 1) / HUGE_PAGE *
+		       HUGE_PAGE - sizeof(struct head);
 		struct head *h = pool_take(size);
 		if (h)
 			return h + 1;

@@ -6,9 +6,10 @@
 
 /* SIZE bytes, 64-byte aligned.  Buffers of several MiB are offered to the
  * kernel as transparent huge pages and, once released, kept in a small
- * pool for the next request of the same size: tiles of one render ask for
- * the same buffers again and again, and this way the pages are touched
- * (and faulted in) once per run, not once per tile.  NULL with
+ * pool for the next request of the same size in whole huge pages (2 MiB):
+ * tiles of one render ask for about the same buffers again and again, and
+ * this way the pages are touched (and faulted in) once per run, not once
+ * per tile.  NULL with
  * error_set() on failure. */
 void *mem_alloc(size_t size);
 void *mem_calloc(size_t size);

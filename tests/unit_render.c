@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "exshade.h"
+#include "mem.h"
 #include "plan.h"
 #include "render.h"
 #include "shade.h"
@@ -870,6 +871,30 @@ static void case_reuse(void)
 	free(dy);
 }
 
+/* Tile after tile, buffers of a kind differ by a row: the pool gives
+ * the released one back for a request of the same size in whole huge
+ * pages, instead of keeping both (RSS grew by a quarter at 8192^2). */
+static void case_pool(void)
+{
+	CASE_BEGIN();
+	mem_drain();               /* nothing left from the other cases */
+	size_t mib = 1024 * 1024;
+	char *a = mem_alloc(5 * mib + 100);
+	CHECK(a != NULL, "mem_alloc");
+	memset(a, 1, 5 * mib + 100);
+	mem_release(a);
+	char *b = mem_alloc(5 * mib + 100 + 4 * 2884);   /* a row more */
+	CHECK(b == a, "the same buffer again for a row more");
+	char *c = mem_alloc(9 * mib);                    /* another class */
+	CHECK(c != NULL && c != b, "a larger one is another buffer");
+	memset(b, 2, 5 * mib + 100 + 4 * 2884);
+	memset(c, 3, 9 * mib);
+	mem_release(b);
+	mem_release(c);
+	mem_drain();
+	CASE_END("mem pool: a buffer a row larger reuses the released one");
+}
+
 int main(void)
 {
 	case_planes();
@@ -883,5 +908,6 @@ int main(void)
 	case_row_spacing();
 	case_contract();
 	case_reuse();
+	case_pool();
 	return unit_exit();
 }
