@@ -59,7 +59,7 @@ int pyramid_level(double sigma, double *residual)
  * the B-spline and the clamped edge zone, in level-L samples. */
 static long scale_margin(int L, double residual)
 {
-	return (long)((int)ceil(4.0 * residual) + 5) << L;
+	return (long)((int)ceil(4.0 * residual) + 4) << L;
 }
 
 /* Whether scale SIGMA uses the pyramid on a RW x RH raster: when its reach
@@ -429,13 +429,23 @@ static int pyramid_halo(const double *sigma, int b, int rw, int rh)
 {
 	int lmax;
 	long m = pyramid_margin(sigma, b, rw, rh, &lmax);
-	/* Scales blurred exactly reach 4 sigma. */
+	/* Scales blurred exactly at full resolution reach 4 sigma from BASE;
+	 * chained (L = 0), each from the one before, they reach the sum of
+	 * their increments' 4 sigma, which is more (sum of the increments >=
+	 * sqrt of the sum of their squares).  Assuming every L = 0 scale
+	 * chained bounds the reach when some scale is skipped. */
+	long chain = 0;
 	for (int i = 1; i <= b; i++) {
 		int L;
 		double r;
-		if (!use_pyramid(sigma[i], rw, rh, &L, &r) &&
-		    smooth_exact_halo(sigma[i]) > m)
-			m = smooth_exact_halo(sigma[i]);
+		if (use_pyramid(sigma[i], rw, rh, &L, &r))
+			continue;
+		if (L == 0 && i > 1 && pyramid_level(sigma[i - 1], &r) == 0)
+			chain += smooth_exact_halo(increment(sigma[i - 1], sigma[i]));
+		else
+			chain = smooth_exact_halo(sigma[i]);
+		if (chain > m)
+			m = chain;
 	}
 	return (int)m;
 }

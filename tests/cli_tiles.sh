@@ -49,6 +49,12 @@ done
 mosaic_equals "radial hill, lambert" "$SAMPLES/radial-hill.tif" -m lambert
 mosaic_equals "fractal 1500, b=11, Float32" "$WORK/fractal.tif" -n 11 -ot Float32
 tiled_equals "fractal 1500, b=11" "$WORK/fractal.tif" -n 11 -ot Float32
+# few scales: all at full resolution, each blurred from the one before,
+# so the halo is the sum of their increments' reach (b = 4 had a halo
+# 8 px short and its tiles differed by 1e-6)
+for b in 2 3 4 5 6 7; do
+	tiled_equals "fractal 1500, b=$b" "$WORK/fractal.tif" -n $b -ot Float32
+done
 tiled_equals "fractal 1500, b=9, exact" "$WORK/fractal.tif" -n 9 --smooth exact -ot Float32
 tiled_equals "fractal 1500, b=9, recursive" "$WORK/fractal.tif" -n 9 --smooth recursive -ot Float32
 # threads alone give identical files
