@@ -238,7 +238,7 @@ static int region_single(struct region *r, int cx, int cy, int cw, int ch,
 				double zx = s.zx[cx + x], zy = s.zy[cx + x];
 				o[x] = isnan(zx) ? NAN
 				       : j->method->curved
-				       ? (float)j->method->curved(zx, zy, s.hl[cx + x], sp)
+				       ? (float)j->method->curved(s.hl[cx + x], sp)
 				       : (float)j->method->pixel(zx, zy, sp);
 			}
 		}

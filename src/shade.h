@@ -23,10 +23,9 @@ struct shade_method {
 	bool multiscale;          /* needs the smoothed normals n_1..n_b */
 	/* Single-scale methods: c in [0,1] from the finest slopes. */
 	double (*pixel)(double zx, double zy, const struct shade_params *p);
-	/* Or from the finest slopes and HL, the mean curvature per cell of
+	/* Or from HL alone, the mean curvature per cell of
 	 * normals_mean_curvature(). */
-	double (*curved)(double zx, double zy, double hl,
-	                 const struct shade_params *p);
+	double (*curved)(double hl, const struct shade_params *p);
 	/* Multiscale methods: add detail term I (k_i c_i, from n_i and
 	 * n_{i+1}) of row Y into SUM, then turn SUM and n_b into c. */
 	void (*detail)(const struct field *ni, const struct field *ni1,

@@ -6,13 +6,10 @@
 
 #include "shade.h"
 
-static double curvature_pixel(double zx, double zy, double hl,
-                              const struct shade_params *p)
+static double curvature_pixel(double hl, const struct shade_params *p)
 {
-	(void)zx;
-	(void)zy;
 	double v = p->a * hl;
-	if (isnan(v))               /* a (huge) 0 times inf: no curvature */
+	if (isnan(v))               /* overflowing slopes (inf / inf), or 0 inf */
 		v = 0;
 	return 0.5 - 0.5 * shade_clamp(v, -1.0, 1.0);
 }

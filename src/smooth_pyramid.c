@@ -55,8 +55,10 @@ int pyramid_level(double sigma, double *residual)
 	return L;
 }
 
-/* Reach (full resolution pixels) of a pyramid scale: the residual kernel,
- * the B-spline and the clamped edge zone, in level-L samples. */
+/* Reach (full resolution pixels) of a pyramid scale: the residual kernel
+ * (ceil(4 r) level samples), the B-spline (2 samples) and the REDUCE
+ * chain below level L (2^(L+1) - 2 pixels), rounded up to whole
+ * samples; one sample less measurably breaks seamless tiles. */
 static long scale_margin(int L, double residual)
 {
 	return (long)((int)ceil(4.0 * residual) + 4) << L;
@@ -77,6 +79,18 @@ static int use_pyramid(double sigma, int rw, int rh, int *level, double *res)
 static double increment(double sigma_prev, double sigma)
 {
 	return sqrt(sigma * sigma - sigma_prev * sigma_prev);
+}
+
+/* The reach of scale I's blur when it is blurred at full resolution
+ * from scale I-1 (both at level 0, as pyramid_scale chains them): the
+ * increment's kernel radius; 0 when scale I does not chain. */
+static long chain_reach(const double *sigma, int i)
+{
+	double r;
+	if (i < 2 || pyramid_level(sigma[i - 1], &r) != 0 ||
+	    pyramid_level(sigma[i], &r) != 0)
+		return 0;
+	return smooth_exact_halo(increment(sigma[i - 1], sigma[i]));
 }
 
 /* One axis of the pyramid domain. */
@@ -168,15 +182,12 @@ static void *pyramid_start(const struct grid *g, const double *sigma, int b)
 	s->b = b;
 	for (int i = 0; i <= b; i++)
 		s->sigma[i] = sigma[i];
-	/* Full-resolution scales (L = 0) are chained: scale i feeds i + 1
-	 * through a kernel of radius ceil(4 sigma_i). */
+	/* Full-resolution scales (L = 0) are chained: scale i feeds i + 1,
+	 * so it must reach as far beyond what is kept as all the later
+	 * increments' kernels together. */
 	for (int i = b; i >= 1; i--) {
-		double r;
-		s->reach[i] = 0;
-		if (i < b && pyramid_level(sigma[i], &r) == 0 &&
-		    pyramid_level(sigma[i + 1], &r) == 0)
-			s->reach[i] = s->reach[i + 1] +
-			              smooth_exact_halo(increment(sigma[i], sigma[i + 1]));
+		long next = i < b ? chain_reach(sigma, i + 1) : 0;
+		s->reach[i] = next ? s->reach[i + 1] + (int)next : 0;
 	}
 	long margin = pyramid_margin(sigma, b, g->raster_w, g->raster_h, &s->lmax);
 	if (s->lmax == 0)
@@ -440,10 +451,8 @@ static int pyramid_halo(const double *sigma, int b, int rw, int rh)
 		double r;
 		if (use_pyramid(sigma[i], rw, rh, &L, &r))
 			continue;
-		if (L == 0 && i > 1 && pyramid_level(sigma[i - 1], &r) == 0)
-			chain += smooth_exact_halo(increment(sigma[i - 1], sigma[i]));
-		else
-			chain = smooth_exact_halo(sigma[i]);
+		long c = chain_reach(sigma, i);
+		chain = c ? chain + c : smooth_exact_halo(sigma[i]);
 		if (chain > m)
 			m = chain;
 	}
