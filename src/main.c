@@ -39,19 +39,22 @@ static int same_file(const char *a, const char *b)
 
 /* Interrupted (Ctrl-C, kill): remove the temporary OUTPUT, then die of
  * the same signal.  Only async-signal-safe calls here. */
-static char temp_path[4096];
+static char temp_path[4096], stage_path[4096];
 
 static void on_signal(int sig)
 {
 	if (temp_path[0])
 		unlink(temp_path);
+	if (stage_path[0])
+		unlink(stage_path);
 	signal(sig, SIG_DFL);
 	raise(sig);
 }
 
-static void remove_temp_on_signal(const char *path)
+static void remove_temp_on_signal(const char *path, const char *stage)
 {
 	snprintf(temp_path, sizeof temp_path, "%s", path ? path : "");
+	snprintf(stage_path, sizeof stage_path, "%s", stage ? stage : "");
 	signal(SIGINT, on_signal);
 	signal(SIGTERM, on_signal);
 	signal(SIGHUP, on_signal);
@@ -432,10 +435,18 @@ static int run(const struct options *o)
 	int nbands = compose_bands(&compose);
 	struct output_band bands[3 + 1 + 2 * (XS_MAX_SCALES + 1)];
 	compose_describe(&compose, names.names, bands);
-	/* The output's band of rows, encoded, and the composed tile. */
-	job.band_bytes = nbands * (output_is_exr(o->format) ? 4.0
-	                           : output_type_bytes(o->type)) +
-	                 (compose_is_identity(&compose) ? 0 : 4.0 * nbands);
+	/* The composed tile, and the output's band of rows, encoded (or its
+	 * encoded tile, when it is tiled and tiles are cut on its blocks). */
+	double encoded = nbands * (output_is_exr(o->format) ? 4.0
+	                           : output_type_bytes(o->type));
+	output_layout(o->format, o->create_options,
+	              o->output && strcmp(o->output, "-") == 0, &job.align_w,
+	              &job.align_h);
+	job.tile_bytes = compose_is_identity(&compose) ? 0 : 4.0 * nbands;
+	if (job.align_w > 0)
+		job.tile_bytes += encoded;
+	else
+		job.band_bytes = encoded;
 	int ow, oh;
 	if (output_size(o, d, win, &ow, &oh) < 0)
 		goto fail;
@@ -470,7 +481,8 @@ static int run(const struct options *o)
 	if (!(out = output_open(&spec)))
 		goto fail;
 	sink = (struct sink){ &compose, out, NULL, 0, nbands };
-	remove_temp_on_signal(output_temp_path(out));
+	remove_temp_on_signal(output_temp_path(out), output_stage_path(out));
+	output_blocks(out, &job.align_w, &job.align_h);
 	/* Tiles must all carry the weight channel if any cell is nodata. */
 	if (job.method->multiscale && dem_may_have_holes(d, &job.holes) < 0)
 		goto fail;
@@ -497,7 +509,7 @@ static int run(const struct options *o)
 	struct output *o2 = out;
 	out = NULL;
 	int rc = output_commit(o2);
-	temp_path[0] = '\0';
+	temp_path[0] = stage_path[0] = '\0';
 	if (rc < 0)
 		goto fail;
 	status = EXIT_OK;

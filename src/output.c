@@ -18,11 +18,17 @@
 struct output {
 	struct output_spec spec;
 	GDALDriverH driver;    /* NULL for EXR */
-	GDALDatasetH ds;       /* the temporary file, or a MEM dataset */
+	GDALDatasetH ds;       /* the temporary file, or the stage */
 	struct exr_writer *exr;
-	bool via_copy;         /* driver has CreateCopy only (COG, PNG ...) */
+	bool via_copy;         /* driver has CreateCopy only (COG, PNG ...),
+	                        * or OUTPUT is standard output */
 	bool to_stdout;        /* OUTPUT "-": streamed to standard output */
 	char *tmp;             /* temporary name beside the output */
+	char *stage;           /* via_copy: the tiled GeoTIFF written first */
+	bool direct;           /* DS is tiled: blocks go straight to it */
+	int block_w, block_h;  /* its blocks, when direct */
+	unsigned char *tile;   /* direct: one block of the render, encoded */
+	size_t tile_cap;
 	double nodata;         /* of the float bands */
 	int tb;                /* bytes per sample */
 	unsigned char *band;   /* encoded rows of the band of rows being
@@ -78,6 +84,25 @@ static char *temp_name(const char *path)
 	return t;
 }
 
+/* The stage of a via_copy output: beside OUTPUT, or in the temporary
+ * folder ($TMPDIR, else /tmp) for standard output. */
+static char *stage_name(const struct output *o)
+{
+	char *t;
+	if (o->to_stdout) {
+		const char *dir = getenv("TMPDIR");
+		dir = dir && *dir ? dir : "/tmp";
+		size_t n = strlen(dir) + 64;
+		if ((t = malloc(n)))
+			snprintf(t, n, "%s/.exshade-%ld-stdout.tif", dir, (long)getpid());
+	} else {
+		size_t n = strlen(o->tmp) + 16;
+		if ((t = malloc(n)))
+			snprintf(t, n, "%s.stage.tif", o->tmp);
+	}
+	return t;
+}
+
 static int setup_bands(struct output *o)
 {
 	const struct output_spec *s = &o->spec;
@@ -112,13 +137,10 @@ static int setup_bands(struct output *o)
 
 /* Creation options with what a colour image needs in GeoTIFF, unless the
  * user said otherwise: RGB photometry, an alpha band marked as alpha. */
-static char **creation_options(const struct output *o)
+static char **colour_options(const struct output *o, const char *drv,
+                             char **opts)
 {
 	const struct output_spec *s = &o->spec;
-	char **opts = CSLDuplicate(s->options);
-	const char *drv = GDALGetDriverShortName(o->driver);
-	if (!EQUAL(drv, "GTiff") && !EQUAL(drv, "COG"))
-		return opts;
 	int colour = 0, alpha = 0;
 	for (int k = 0; k < s->nbands; k++) {
 		colour += s->bands[k].kind == OUTPUT_COLOUR;
@@ -130,6 +152,53 @@ static char **creation_options(const struct output *o)
 	if (EQUAL(drv, "GTiff") && alpha && !CSLFetchNameValue(opts, "ALPHA"))
 		opts = CSLSetNameValue(opts, "ALPHA", "YES");
 	return opts;
+}
+
+/* GeoTIFF is written tiled (256 x 256) unless the user chose a layout,
+ * so that each tile of the render completes whole blocks and no band of
+ * rows as wide as the raster is held. */
+static char **creation_options(const struct output *o)
+{
+	char **opts = CSLDuplicate(o->spec.options);
+	const char *drv = GDALGetDriverShortName(o->driver);
+	if (EQUAL(drv, "GTiff") && !CSLFetchNameValue(opts, "TILED") &&
+	    !CSLFetchNameValue(opts, "BLOCKYSIZE"))
+		opts = CSLSetNameValue(opts, "TILED", "YES");
+	return colour_options(o, drv, opts);
+}
+
+void output_layout(const char *format, char **options, bool to_stdout,
+                   int *bw, int *bh)
+{
+	*bw = *bh = 0;
+	if (output_is_exr(format))
+		return;
+	GDALDriverH d = GDALGetDriverByName(format);
+	if (!d)
+		return;
+	const char *drv = GDALGetDriverShortName(d);
+	if (to_stdout || !GDALGetMetadataItem(d, GDAL_DCAP_CREATE, NULL)) {
+		*bw = *bh = 256;           /* the stage */
+		return;
+	}
+	if (!EQUAL(drv, "GTiff"))
+		return;
+	const char *tiled = CSLFetchNameValue(options, "TILED");
+	if (tiled ? !CPLTestBool(tiled) : CSLFetchNameValue(options, "BLOCKYSIZE") != NULL)
+		return;
+	*bw = atoi(CSLFetchNameValueDef(options, "BLOCKXSIZE", "256"));
+	*bh = atoi(CSLFetchNameValueDef(options, "BLOCKYSIZE", "256"));
+}
+
+/* The stage: an uncompressed tiled GeoTIFF, which CreateCopy then turns
+ * into OUTPUT's format; memory stays that of the tiles, whatever the
+ * raster's size. */
+static char **stage_options(const struct output *o)
+{
+	char **opts = NULL;
+	opts = CSLSetNameValue(opts, "TILED", "YES");
+	opts = CSLSetNameValue(opts, "BIGTIFF", "IF_SAFER");
+	return colour_options(o, "GTiff", opts);
 }
 
 /* The EXR writer's messages name the file it writes, the temporary:
@@ -267,21 +336,37 @@ struct output *output_open(const struct output_spec *spec)
 		return o;
 	}
 	CPLErrorReset();
+	char **opts;
 	if (o->via_copy) {
-		GDALDriverH mem = GDALGetDriverByName("MEM");
-		o->ds = GDALCreate(mem, "", spec->width, spec->height, spec->nbands,
-		                   spec->type, NULL);
+		if (!(o->stage = stage_name(o))) {
+			error_set("out of memory");
+			goto fail;
+		}
+		opts = stage_options(o);
+		o->ds = GDALCreate(GDALGetDriverByName("GTiff"), o->stage,
+		                   spec->width, spec->height, spec->nbands,
+		                   spec->type, opts);
 	} else {
-		char **opts = creation_options(o);
+		opts = creation_options(o);
 		o->ds = GDALCreate(drv, o->tmp, spec->width, spec->height,
 		                   spec->nbands, spec->type, opts);
-		CSLDestroy(opts);
 	}
+	int pw, ph;
+	output_layout(spec->format, spec->options, o->to_stdout, &pw, &ph);
+	o->direct = pw > 0;
+	CSLDestroy(opts);
 	if (!o->ds) {
-		error_set("%s: cannot create: %s", spec->path,
-		          gdal_reason("unknown error"));
+		if (o->to_stdout)
+			error_set("standard output: cannot create its stage in TMPDIR: "
+			          "%s", gdal_reason("unknown error"));
+		else
+			error_set("%s: cannot create: %s", spec->path,
+			          gdal_reason("unknown error"));
 		goto fail;
 	}
+	if (o->direct)
+		GDALGetBlockSize(GDALGetRasterBand(o->ds, 1), &o->block_w,
+		                 &o->block_h);
 	if (setup_bands(o) < 0) {
 		error_set("%s: cannot write georeferencing: %s", spec->path,
 		          gdal_reason("unknown error"));
@@ -367,9 +452,49 @@ int output_write_row(struct output *o, int y, const float *c, size_t plane)
 	                          (size_t)o->spec.width, plane);
 }
 
+/* A tiled dataset takes any block as it comes: GDAL keeps its blocks
+ * until they are written whole (render tiles are cut on block edges). */
+static int write_direct(struct output *o, int x, int y, int w, int h,
+                        const float *c, size_t stride, size_t plane)
+{
+	int tb = o->tb, nb = o->spec.nbands;
+	size_t tplane = (size_t)w * (size_t)h * (size_t)tb;
+	if (tplane * (size_t)nb > o->tile_cap) {
+		free(o->tile);
+		o->tile_cap = 0;
+		if (!(o->tile = malloc(tplane * (size_t)nb))) {
+			error_set("out of memory");
+			return -1;
+		}
+		o->tile_cap = tplane * (size_t)nb;
+	}
+	for (int k = 0; k < nb; k++)
+		for (int r = 0; r < h; r++)
+			encode(o, &o->spec.bands[k],
+			       c + (size_t)k * plane + (size_t)r * stride, w,
+			       o->tile + (size_t)k * tplane + (size_t)r * w * (size_t)tb);
+	CPLErrorReset();
+	if (GDALDatasetRasterIO(o->ds, GF_Write, x, y, w, h, o->tile, w, h,
+	                        o->spec.type, nb, NULL, tb, (GSpacing)w * tb,
+	                        (GSpacing)tplane) != CE_None) {
+		error_set("%s: write error: %s", o->spec.path,
+		          gdal_reason("I/O error"));
+		return -1;
+	}
+	return 0;
+}
+
+void output_blocks(const struct output *o, int *bw, int *bh)
+{
+	*bw = o->direct ? o->block_w : 0;
+	*bh = o->direct ? o->block_h : 0;
+}
+
 int output_write_block(struct output *o, int x, int y, int w, int h,
                        const float *c, size_t stride, size_t plane)
 {
+	if (o->direct)
+		return write_direct(o, x, y, w, h, c, stride, plane);
 	int tb = o->tb, W = o->spec.width, nb = o->spec.nbands;
 	size_t bplane = (size_t)W * (size_t)h * (size_t)tb;
 	if (o->band_filled == 0) {
@@ -404,9 +529,23 @@ int output_write_block(struct output *o, int x, int y, int w, int h,
 	return write_rows(o, y, h, o->band);
 }
 
+/* The stage, once copied or on failure. */
+static void delete_stage(struct output *o)
+{
+	VSIStatBufL st;
+	if (o->stage && VSIStatL(o->stage, &st) == 0) {
+		CPLPushErrorHandler(CPLQuietErrorHandler);
+		if (GDALDeleteDataset(GDALGetDriverByName("GTiff"), o->stage) !=
+		    CE_None)
+			VSIUnlink(o->stage);
+		CPLPopErrorHandler();
+	}
+}
+
 static void delete_temp(struct output *o)
 {
 	VSIStatBufL st;
+	delete_stage(o);
 	if (o->to_stdout)
 		return;
 	if (o->tmp && VSIStatL(o->tmp, &st) == 0) {
@@ -420,13 +559,20 @@ static void delete_temp(struct output *o)
 static void output_free(struct output *o)
 {
 	free(o->tmp);
+	free(o->stage);
 	free(o->band);
+	free(o->tile);
 	free(o);
 }
 
 const char *output_temp_path(const struct output *o)
 {
 	return o->to_stdout ? NULL : o->tmp;
+}
+
+const char *output_stage_path(const struct output *o)
+{
+	return o->stage;
 }
 
 /* EXR: finish the file, then rename it onto OUTPUT. */
@@ -460,11 +606,16 @@ int output_commit(struct output *o)
 		if (o->to_stdout && EQUAL(GDALGetDriverShortName(o->driver), "GTiff") &&
 		    !CSLFetchNameValue(opts, "STREAMABLE_OUTPUT"))
 			opts = CSLSetNameValue(opts, "STREAMABLE_OUTPUT", "YES");
-		GDALDatasetH copy = GDALCreateCopy(o->driver, o->tmp, o->ds, FALSE,
-		                                   opts, NULL, NULL);
+		/* The stage's last blocks, before it is read. */
+		GDALFlushCache(o->ds);
+		bool staged = CPLGetLastErrorType() < CE_Failure;
+		GDALDatasetH copy = staged ? GDALCreateCopy(o->driver, o->tmp, o->ds,
+		                                            FALSE, opts, NULL, NULL)
+		                           : NULL;
 		CSLDestroy(opts);
 		GDALClose(o->ds);
 		o->ds = NULL;
+		delete_stage(o);
 		if (!copy || CPLGetLastErrorType() >= CE_Failure) {
 			if (copy)
 				GDALClose(copy);

@@ -1,9 +1,10 @@
 /* output.h - writing the shaded raster through GDAL (the only output
  * I/O).  The raster is written beside OUTPUT under a temporary name and
  * renamed onto it by output_commit(), so a failed run leaves no partial
- * file and an existing OUTPUT untouched.  OUTPUT "-" is standard output:
- * the raster is made in memory and streamed there by GDAL's CreateCopy
- * (GeoTIFF with STREAMABLE_OUTPUT=YES). */
+ * file and an existing OUTPUT untouched.  Formats GDAL writes only by
+ * CreateCopy (COG, PNG ..) and OUTPUT "-", standard output (GeoTIFF with
+ * STREAMABLE_OUTPUT=YES), are first written to a tiled GeoTIFF on disk,
+ * the stage, then copied: memory never holds the whole raster. */
 #ifndef OUTPUT_H
 #define OUTPUT_H
 
@@ -57,16 +58,27 @@ struct output *output_open(const struct output_spec *spec);
 /* Row Y: band K's values at C + K * PLANE. */
 int output_write_row(struct output *o, int y, const float *c, size_t plane);
 /* A W x H block at (X, Y), rows STRIDE apart, band K at C + K * PLANE.
- * Blocks of one band of rows (same Y and H) are kept, encoded, until the
+ * A tiled output (output_blocks()) takes blocks as they come; else the
+ * blocks of one band of rows (same Y and H) are kept, encoded, until the
  * band is whole, then written as whole rows, in order. */
 int output_write_block(struct output *o, int x, int y, int w, int h,
                        const float *c, size_t stride, size_t plane);
+/* The output's blocks (BW x BH pixels) when it is tiled and takes
+ * blocks directly, or 0 x 0 when it needs bands of whole rows.  Render
+ * tiles cut on block edges complete whole blocks, which GDAL writes once. */
+void output_blocks(const struct output *o, int *bw, int *bh);
+/* The same, foreseen before the output exists (for --explain and the
+ * plan), for FORMAT with creation OPTIONS; TO_STDOUT for OUTPUT "-". */
+void output_layout(const char *format, char **options, bool to_stdout,
+                   int *bw, int *bh);
 /* Bytes per pixel of one band (the output data type's size). */
 int output_type_bytes(GDALDataType type);
 int output_commit(struct output *o);      /* frees O */
 /* The temporary file O writes (NULL for standard output), for a signal
  * handler to remove. */
 const char *output_temp_path(const struct output *o);
+/* The stage (output.c), or NULL, for the same handler. */
+const char *output_stage_path(const struct output *o);
 void output_abort(struct output *o);      /* frees O, removes the file */
 
 /* The encodings of method.md section 6. */

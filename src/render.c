@@ -566,8 +566,9 @@ cleanup:
  * (tests/bench/scale reports them). */
 static double bytes_per_px(const struct render_job *job)
 {
-	/* heights, and the tile's core buffer (at most the region) */
-	double common = 4.0 + (job->block_sink ? 4.0 * planes_of(job).n : 0.0);
+	/* heights, and the tile's core buffers (at most the region) */
+	double common = 4.0 + (job->block_sink ? 4.0 * planes_of(job).n +
+	                                         job->tile_bytes : 0.0);
 	if (!job->method->multiscale)
 		return common;
 	/* base and two live scales (2 channels, 3 with holes; two fields in
@@ -615,7 +616,8 @@ void render_plan(const struct render_job *job, struct tiles *t)
 	double sec = job->method->multiscale ? 5e-9 * (job->shade.b + 4) : 1e-9;
 	tiles_plan(job->w, job->h, ww, wh, job_halo(job), bytes_per_px(job),
 	           job->block_sink ? job->band_bytes : 4.0 * planes_of(job).n, mem,
-	           sec, t);
+	           sec, job->block_sink ? job->align_w : 0,
+	           job->block_sink ? job->align_h : 0, t);
 }
 
 int render_run(const struct render_job *job, render_sink sink, void *data,

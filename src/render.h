@@ -67,9 +67,13 @@ struct render_job {
 	double mem_limit;          /* bytes for tiles; 0: one tile */
 	/* Tiles go to BLOCK_SINK when set (then the row sink of render_run is
 	 * not used), which keeps BAND_BYTES per pixel of a band of tiles (the
-	 * output's own row buffer); else render_run gathers float rows. */
+	 * output's own row buffer) and TILE_BYTES per pixel of a tile; else
+	 * render_run gathers float rows.  Tiles are cut on multiples of
+	 * ALIGN_W x ALIGN_H pixels of the window where that fits (the
+	 * output's blocks; 0: anywhere). */
 	render_block_sink block_sink;
-	double band_bytes;
+	double band_bytes, tile_bytes;
+	int align_w, align_h;
 };
 
 /* Whether smoothed scale I (1 .. b) is needed: some term that uses n_I

@@ -53,13 +53,24 @@ static double cost(const struct tiles *t, int ww, int wh, double sec_per_px)
 	       t->peak / (1024.0 * 1024.0) * 2e-3;
 }
 
-/* Balanced tiling with cores of at most TW x TH. */
+/* Core length for N cores of a window of length W: balanced, then
+ * rounded up to a multiple of ALIGN (not past W). */
+static int core_len(int w, int n, int align)
+{
+	int c = (w + n - 1) / n;
+	if (align > 1)
+		c = (c + align - 1) / align * align;
+	return c < w ? c : w;
+}
+
+/* Balanced tiling with cores of at most TW x TH (about, when aligned). */
 static void balanced(struct tiles *c, int raster_w, int raster_h, int ww,
-                     int wh, int tw, int th, int halo, double bpp, double band)
+                     int wh, int tw, int th, int halo, double bpp, double band,
+                     int ax, int ay)
 {
 	int nx = (ww + tw - 1) / tw, ny = (wh + th - 1) / th;
-	fill(c, raster_w, raster_h, ww, wh, (ww + nx - 1) / nx, (wh + ny - 1) / ny,
-	     halo, bpp, band);
+	fill(c, raster_w, raster_h, ww, wh, core_len(ww, nx, ax),
+	     core_len(wh, ny, ay), halo, bpp, band);
 }
 
 /* The cheapest tiling whose peak is at most LIMIT (any when LIMIT <= 0)
@@ -68,7 +79,7 @@ static void balanced(struct tiles *c, int raster_w, int raster_h, int ww,
  * as fits, in steps of about 10 %. */
 static bool cheapest(int raster_w, int raster_h, int ww, int wh, int halo,
                      double bpp, double band, double limit, double sec_per_px,
-                     struct tiles *best, struct tiles *least)
+                     int ax, int ay, struct tiles *best, struct tiles *least)
 {
 	struct tiles c;
 	fill(&c, raster_w, raster_h, ww, wh, ww, wh, halo, bpp, band);
@@ -81,7 +92,8 @@ static bool cheapest(int raster_w, int raster_h, int ww, int wh, int halo,
 		for (double core = MIN_CORE; ; core *= 1.1) {
 			int th = core > wh ? wh : (int)core;
 			int tw = shape == 0 ? ww : core > ww ? ww : (int)core;
-			balanced(&c, raster_w, raster_h, ww, wh, tw, th, halo, bpp, band);
+			balanced(&c, raster_w, raster_h, ww, wh, tw, th, halo, bpp, band,
+			         ax, ay);
 			if (c.peak < least->peak)
 				*least = c;
 			if (limit > 0 && c.peak > limit)
@@ -101,16 +113,21 @@ static bool cheapest(int raster_w, int raster_h, int ww, int wh, int halo,
 
 void tiles_plan(int raster_w, int raster_h, int ww, int wh, int halo,
                 double bpp, double band, double mem, double sec_per_px,
-                struct tiles *t)
+                int align_w, int align_h, struct tiles *t)
 {
-	/* The cheapest tiling that fits in MEM; when none does (a halo too
-	 * wide for the limit), the cheapest of those that need at most twice
-	 * the least memory possible (the very least would recompute its halo
-	 * hundreds of times). */
+	/* The cheapest tiling cut on the output's blocks that fits in MEM;
+	 * else the cheapest cut anywhere that does; when none does (a halo
+	 * too wide for the limit), the cheapest of those that need at most
+	 * twice the least memory possible (the very least would recompute its
+	 * halo hundreds of times). */
 	struct tiles least;
+	if ((align_w > 1 || align_h > 1) &&
+	    cheapest(raster_w, raster_h, ww, wh, halo, bpp, band, mem, sec_per_px,
+	             align_w, align_h, t, &least))
+		return;
 	if (cheapest(raster_w, raster_h, ww, wh, halo, bpp, band, mem, sec_per_px,
-	             t, &least))
+	             1, 1, t, &least))
 		return;
 	cheapest(raster_w, raster_h, ww, wh, halo, bpp, band, 2.0 * least.peak,
-	         sec_per_px, t, &least);
+	         sec_per_px, 1, 1, t, &least);
 }

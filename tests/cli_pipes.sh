@@ -13,6 +13,11 @@ cat "$DEM" | "$EXSHADE" -q -m lambert - - | "$EXSHADE" -q -m cosine - "$WORK/cha
 	check "stdin to stdout in a chain keeps the georeferencing" "$TOOLS/rastercmp" -g "$DEM" "$WORK/chain.tif"
 "$EXSHADE" -q -of PNG "$DEM" - > "$WORK/out.png" &&
 	check "PNG to stdout" "$TOOLS/rastercmp" -e 0 "$WORK/file.tif" "$WORK/out.png"
+mkdir -p "$WORK/stage"
+TMPDIR=$WORK/stage "$EXSHADE" -q "$DEM" - > "$WORK/out2.tif" &&
+	[ -z "$(ls -A "$WORK/stage")" ] && ok "stdout: the stage in TMPDIR is removed" \
+	|| bad "stdout left a stage in TMPDIR: $(ls -A "$WORK/stage")"
+TMPDIR=$WORK/missing expect_error "stdout, TMPDIR missing" 1 "standard output: cannot create its stage in TMPDIR: .*missing/" -- -q "$DEM" -
 expect_error "empty stdin" 1 "standard input: empty" -- -q - "$WORK/x.tif" < /dev/null
 if command -v script > /dev/null; then
 	script -qc "$EXSHADE -q $DEM -" /dev/null > "$WORK/tty" 2>&1 || true

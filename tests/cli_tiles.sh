@@ -57,6 +57,33 @@ for b in 2 3 4 5 6 7; do
 done
 tiled_equals "fractal 1500, b=9, exact" "$WORK/fractal.tif" -n 9 --smooth exact -ot Float32
 tiled_equals "fractal 1500, b=9, recursive" "$WORK/fractal.tif" -n 9 --smooth recursive -ot Float32
+# Output layouts.  GeoTIFF is tiled 256 x 256 by default and tiles are
+# cut on its blocks (written as they come); a striped one gets bands of
+# whole rows; odd blocks are followed; COG goes through a tiled stage.
+block() { gdalinfo "$1" | sed -n 's/.*Block=\([0-9]*x[0-9]*\).*/\1/p' | head -1; }
+"$EXSHADE" -q -n 7 -ot Float32 "$WORK/fractal.tif" "$WORK/default.tif"
+[ "$(block "$WORK/default.tif")" = 256x256 ] && ok "GeoTIFF output is tiled 256 x 256 by default" \
+	|| bad "default GeoTIFF blocks are $(block "$WORK/default.tif")"
+"$EXSHADE" --explain -n 7 --mem-limit 16M "$WORK/fractal.tif" | grep '^tiles' > "$WORK/plan"
+grep -q ' of 256 x 256,' "$WORK/plan" && ok "tiles are cut on the output's blocks ($(tr -s ' ' < "$WORK/plan"))" \
+	|| bad "tiles not on the blocks: $(cat "$WORK/plan")"
+"$EXSHADE" --explain -n 7 --mem-limit 16M -co TILED=YES -co BLOCKXSIZE=48 -co BLOCKYSIZE=80 "$WORK/fractal.tif" |
+	grep '^tiles' > "$WORK/plan"
+core=$(sed -n 's/.* of \([0-9]*\) x \([0-9]*\),.*/\1 \2/p' "$WORK/plan")
+[ $(( ${core% *} % 48 )) -eq 0 ] && [ $(( ${core#* } % 80 )) -eq 0 ] &&
+	ok "tiles follow 48 x 80 blocks ($(tr -s ' ' < "$WORK/plan"))" || bad "tiles $core not on 48 x 80 blocks"
+tiled_equals "fractal 1500, b=7, striped output" "$WORK/fractal.tif" -n 7 -ot Float32 -co TILED=NO
+[ "$(block "$WORK/many.tif")" = 1500x1 ] && ok "-co TILED=NO writes strips" || bad "TILED=NO blocks $(block "$WORK/many.tif")"
+check "striped output = tiled output" "$TOOLS/rastercmp" -g -m -e 0 "$WORK/default.tif" "$WORK/many.tif"
+tiled_equals "fractal 1500, b=7, 48 x 80 blocks" "$WORK/fractal.tif" -n 7 -ot Float32 -co TILED=YES -co BLOCKXSIZE=48 -co BLOCKYSIZE=80
+check "48 x 80 blocks = default blocks" "$TOOLS/rastercmp" -g -m -e 0 "$WORK/default.tif" "$WORK/many.tif"
+mkdir -p "$WORK/cog"
+"$EXSHADE" -q -n 7 -ot Float32 -of COG --mem-limit 16M "$WORK/fractal.tif" "$WORK/cog/out.tif" &&
+	check "COG (through a tiled stage, many tiles) = GeoTIFF" "$TOOLS/rastercmp" -g -m -e 0 "$WORK/default.tif" "$WORK/cog/out.tif"
+gdalinfo "$WORK/cog/out.tif" | grep -q 'LAYOUT=COG' && ok "COG output is a COG" || bad "COG output lacks LAYOUT=COG"
+[ "$(ls -a "$WORK/cog" | grep -c exshade)" -eq 0 ] && ok "COG: no stage or temporary left beside OUTPUT" \
+	|| bad "COG left: $(ls -a "$WORK/cog")"
+
 # threads alone give identical files
 "$EXSHADE" -q -n 9 --threads 1 "$WORK/fractal.tif" "$WORK/t1.tif"
 "$EXSHADE" -q -n 9 --threads 2 "$WORK/fractal.tif" "$WORK/t2.tif"
