@@ -333,8 +333,15 @@ static bool attention_finish(const struct render_job *job,
 	return true;
 }
 
+/* A field's cells from OFF on, as a field of its own. */
+static struct field field_at(const struct field *f, size_t off)
+{
+	return (struct field){ f->p + off, f->q + off, f->w ? f->w + off : NULL };
+}
+
 /* Detail term I of region row Y with eq. 9's lights, from the curvature
- * of N_{I+1} (NI1); false when out of memory. */
+ * of N_{I+1} (NI1), into DEST (the row's first core cell); false when
+ * out of memory. */
 static bool band_lit(const struct render_job *job, const struct grid *g,
                      const struct field *ni, const struct field *ni1, int i,
                      const double *sigma, int cx, int y, int cw, size_t off,
@@ -348,7 +355,8 @@ static bool band_lit(const struct render_job *job, const struct grid *g,
 	double sg = sigma[i] * sqrt(dx * dy);
 	principal_light_row(ni1, g, cx, y, cw, dx, dy, job->principal * sg * sg,
 	                    sp->l, l3, l3 + cw, l3 + 2 * cw);
-	job->method->detail_lit(ni, ni1, i, off, cw, sp, l3, l3 + cw, l3 + 2 * cw,
+	struct field a = field_at(ni, off), b = field_at(ni1, off);
+	job->method->detail_lit(&a, &b, i, 0, cw, sp, l3, l3 + cw, l3 + 2 * cw,
 	                        dest);
 	free(l3);
 	return true;
@@ -374,11 +382,193 @@ bool render_reuses_base(const struct render_job *job)
 	return sm->frees_base(sigma, b, job->w, job->h);
 }
 
+int render_first_coarse(const struct render_job *job)
+{
+	const struct smooth_method *sm = job->smooth;
+	int b = job->shade.b, f = b + 1;
+	if (!sm->coarse || !sm->keep || !sm->rows_open || job->principal > 0 ||
+	    !job->method->multiscale)
+		return f;
+	for (int i = 1; i <= b; i++)
+		if (!render_scale_needed(&job->shade, i))
+			return f;
+	while (f > 1 && sm->coarse(plan_sigma(f - 1, job->sigma1), job->w, job->h))
+		f--;
+	return f;
+}
+
+/* The shading of a region's core (CX, CY, CW x CH, in a region W wide),
+ * and where it goes. */
+struct shading {
+	const struct render_job *job;
+	struct planes pl;
+	int cx, cy, cw, ch, w;
+	float *band;               /* the core's planes, BSTRIDE, BPLANE */
+	size_t bstride, bplane;
+	float *sum[2], *term;      /* region-sized; rows of the core used */
+	float *dist, *norm;        /* attention, per core cell */
+	struct attention att;
+	const float *hz;           /* heights, for the nodata mask */
+};
+
+/* Where detail term I of region row Y goes for light L: straight into the
+ * sum, or (layers, attention) into a zeroed term row for band_add(). */
+static float *band_dest(const struct shading *sh, int l, int i, int y)
+{
+	size_t off = (size_t)y * sh->w + sh->cx;
+	if (sh->pl.layers < 0 && !sh->job->attention)
+		return sh->sum[l] + off;
+	memset(sh->term + off, 0, sizeof(float) * (size_t)sh->cw);
+	return sh->term + off;
+}
+
+/* The term row of band_dest(), weighted by attention, kept as its layer
+ * and added to the sum.  A layer is the term alone (0 + t is t exactly,
+ * so the sum is the same as without layers). */
+static void band_add(const struct shading *sh, int l, int i, int y)
+{
+	const struct render_job *job = sh->job;
+	if (sh->pl.layers < 0 && !job->attention)
+		return;
+	int cw = sh->cw, b = job->shade.b;
+	size_t off = (size_t)y * sh->w + sh->cx, k = (size_t)(y - sh->cy);
+	float *t = sh->term + off, *s = sh->sum[l] + off;
+	float *o = sh->pl.layers < 0 ? NULL
+	         : sh->band + (sh->pl.layers + l * (b + 1) + i + 1) * sh->bplane +
+	           k * sh->bstride;
+	if (job->attention) {
+		const float *d = sh->dist + k * cw;
+		float *nm = sh->norm + k * cw;
+		float ki = (float)job->shade.k[i];
+		for (int x = 0; x < cw; x++) {
+			float f = attention_falloff(&sh->att, i, d[x]);
+			t[x] *= f;
+			if (l == 0)
+				nm[x] += ki * f;
+		}
+	}
+	for (int x = 0; x < cw; x++) {
+		if (o)
+			o[x] = t[x];
+		s[x] += t[x];
+	}
+}
+
+/* Whether band I is shaded on this tile: a weight, and with attention a
+ * weight somewhere in the core. */
+static bool band_shaded(const struct shading *sh, int i)
+{
+	if (sh->job->shade.k[i] == 0)
+		return false;
+	if (!sh->job->attention)
+		return true;
+	for (size_t k = 0; k < (size_t)sh->cw * sh->ch; k++)
+		if (attention_falloff(&sh->att, i, sh->dist[k]) > 0.0f)
+			return true;
+	return false;
+}
+
+/* Core row Y (region row) finished from its sum and n_b (NB, from the
+ * row's first core cell): c, the base coat's layer, nodata.  False when
+ * out of memory. */
+static bool finish_row(const struct shading *sh, const struct field *nb, int y)
+{
+	const struct render_job *job = sh->job;
+	const struct shade_method *m = job->method;
+	int cw = sh->cw, b = job->shade.b;
+	size_t off = (size_t)y * sh->w + sh->cx, k = (size_t)(y - sh->cy);
+	const float *hz = sh->hz + (size_t)(y + 1) * (sh->w + 2) + sh->cx + 1;
+	bool ok = true;
+	for (int l = 0; l < sh->pl.lights; l++) {
+		const struct shade_params *sp = light(job, l);
+		float *o = sh->band + l * sh->bplane + k * sh->bstride;
+		float *base = NULL;
+		if (sh->pl.layers >= 0) {
+			base = sh->band + (sh->pl.layers + l * (b + 1)) * sh->bplane +
+			       k * sh->bstride;
+			m->base(nb, 0, cw, sp, base);
+		}
+		if (job->attention)
+			ok = attention_finish(job, nb, 0, cw, sp, sh->sum[l] + off,
+			                      sh->norm + k * cw, o, base, sh->bplane) &&
+			     ok;
+		else
+			m->finish(nb, 0, cw, sp, sh->sum[l] + off, o);
+		/* Nodata stays nodata in every plane. */
+		for (int x = 0; x < cw; x++)
+			if (isnan(hz[x])) {
+				o[x] = NAN;
+				for (int j = 0; base && j <= b; j++)
+					base[j * sh->bplane + x] = NAN;
+			}
+	}
+	return ok;
+}
+
+/* Bands F-1 .. b-1 and the finish, a row at a time: the coarse scales
+ * F .. b are kept by the smoothing (smooth.h), each row of each is
+ * brought to full resolution into a row buffer and shaded there, and
+ * n_{F-1} is the full-resolution field PREV.  No full-resolution field of
+ * a coarse scale is ever made. */
+static int coarse_rows(const struct shading *sh, void *state,
+                       const struct field *prev, int f)
+{
+	const struct render_job *job = sh->job;
+	const struct smooth_method *sm = job->smooth;
+	const struct shade_method *m = job->method;
+	int b = job->shade.b, cw = sh->cw, failed = 0;
+	bool shaded[XS_MAX_SCALES + 1], holes = prev->w != NULL;
+	for (int i = f; i <= b; i++)
+		shaded[i] = band_shaded(sh, i - 1);
+#pragma omp parallel
+	{
+		float *rows = malloc(sizeof(float) * 6 * (size_t)cw);
+		void *reader = sm->rows_open(state, sh->cx, sh->cx + cw);
+		if (!rows || !reader) {
+#pragma omp atomic write
+			failed = 1;
+		}
+		struct field r[2];
+		for (int k = 0; k < 2 && rows && reader; k++)
+			r[k] = (struct field){ rows + (3 * k) * (size_t)cw,
+			                       rows + (3 * k + 1) * (size_t)cw,
+			                       holes ? rows + (3 * k + 2) * (size_t)cw
+			                             : NULL };
+#pragma omp for schedule(static)
+		for (int y = sh->cy; y < sh->cy + sh->ch; y++) {
+			if (!rows || !reader)
+				continue;
+			size_t off = (size_t)y * sh->w + sh->cx;
+			struct field ni = field_at(prev, off);
+			const struct field *a = &ni;
+			for (int i = f; i <= b; i++) {
+				struct field *c = &r[(i - f) & 1];
+				sm->row(reader, i, y, c->p, c->q, c->w);
+				for (int l = 0; l < sh->pl.lights && shaded[i]; l++) {
+					m->detail(a, c, i - 1, 0, cw, light(job, l),
+					          band_dest(sh, l, i - 1, y));
+					band_add(sh, l, i - 1, y);
+				}
+				a = c;
+			}
+			if (!finish_row(sh, a, y)) {
+#pragma omp atomic write
+				failed = 1;
+			}
+		}
+		free(rows);
+		if (reader)
+			sm->rows_close(reader);
+	}
+	if (failed)
+		error_set("out of memory");
+	return failed ? -1 : 0;
+}
+
 static int region_multiscale(struct region *r, int cx, int cy, int cw,
                              int ch, float *band, size_t bstride,
                              size_t bplane, struct progress *pr)
 {
-	struct planes pl = planes_of(r->job);
 	const struct render_job *job = r->job;
 	const struct shade_method *m = job->method;
 	const struct smooth_method *sm = job->smooth;
@@ -386,25 +576,28 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	int w = g->w, h = g->h, b = job->shade.b, rc = -1;
 	size_t n = (size_t)w * (size_t)h;
 	struct field base = { 0 }, fa = { 0 }, fb = { 0 };
-	float *sum[2] = { NULL, NULL }, *term = NULL, *dist = NULL, *norm = NULL;
 	void *state = NULL;
-	struct attention att;
 	double sigma[XS_MAX_SCALES + 1], done = 1.0;
 	struct rect core = { cx, cy, cx + cw, cy + ch };
 	for (int i = 0; i <= b; i++)
 		sigma[i] = plan_sigma(i, job->sigma1);
+	struct shading sh = { .job = job, .pl = planes_of(job), .cx = cx,
+	                      .cy = cy, .cw = cw, .ch = ch, .w = w, .band = band,
+	                      .bstride = bstride, .bplane = bplane, .hz = r->hz };
+	struct planes pl = sh.pl;
 
 	bool reuse = render_reuses_base(job);
+	int first = render_first_coarse(job);
 	if (field_alloc(&base, n, r->holes) < 0 ||
-	    field_alloc(&fa, n, r->holes) < 0 ||
-	    (!reuse && field_alloc(&fb, n, r->holes) < 0) ||
-	    !(sum[0] = mem_calloc(n * sizeof(float))) ||
-	    (pl.lights == 2 && !(sum[1] = mem_calloc(n * sizeof(float)))) ||
+	    (first > 1 && field_alloc(&fa, n, r->holes) < 0) ||
+	    (first > 1 && !reuse && field_alloc(&fb, n, r->holes) < 0) ||
+	    !(sh.sum[0] = mem_calloc(n * sizeof(float))) ||
+	    (pl.lights == 2 && !(sh.sum[1] = mem_calloc(n * sizeof(float)))) ||
 	    ((pl.layers >= 0 || job->attention) &&
-	     !(term = mem_calloc(n * sizeof(float)))) ||
+	     !(sh.term = mem_calloc(n * sizeof(float)))) ||
 	    (job->attention &&
-	     (!(dist = mem_alloc(sizeof(float) * (size_t)cw * ch)) ||
-	      !(norm = mem_calloc(sizeof(float) * (size_t)cw * ch)))) ||
+	     (!(sh.dist = mem_alloc(sizeof(float) * (size_t)cw * ch)) ||
+	      !(sh.norm = mem_calloc(sizeof(float) * (size_t)cw * ch)))) ||
 	    !(state = sm->start(g, sigma, b)))
 		goto cleanup;
 	if (base_field(r, &base) < 0 || (reuse && sm->prepare(state, &base) < 0) ||
@@ -418,22 +611,22 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			       sizeof(float) * (size_t)cw);
 	/* Attention: the core's distances from the focus, once. */
 	if (job->attention) {
-		att = *job->attention;
-		attention_prepare(&att, sigma, b);
+		sh.att = *job->attention;
+		attention_prepare(&sh.att, sigma, b);
 		for (int y = 0; y < ch; y++)
-			attention_distances(&att, g->x0 + cx, g->y0 + cy + y, cw,
-			                    dist + (size_t)y * cw);
+			attention_distances(&sh.att, g->x0 + cx, g->y0 + cy + y, cw,
+			                    sh.dist + (size_t)y * cw);
 	}
 
-	/* Two live scales: PREV = n_i and CUR = n_{i+1}, then swap; BASE
-	 * stays n_0 for later scales, or (REUSE) takes n_2 after band 0. */
+	/* Full-resolution scales 1 .. FIRST-1, band by band.  Two live
+	 * scales: PREV = n_i and CUR = n_{i+1}, then swap; BASE stays n_0 for
+	 * later scales, or (REUSE) takes n_2 after band 0. */
 	const struct field *prev = &base;
 	struct field *cur = &fa, *spare = &fb;
 	bool have_prev = true;     /* PREV is n_{i-1} (not skipped) */
 	int lit_failed = 0;
-	for (int i = 1; i <= b; i++) {
-		const struct shade_params *p0 = &job->shade;
-		if (!render_scale_needed(p0, i)) {
+	for (int i = 1; i < first; i++) {
+		if (!render_scale_needed(&job->shade, i)) {
 			have_prev = false;
 			if (report(pr, done += sm->cost(sigma[i])) < 0)
 				goto cleanup;
@@ -445,30 +638,16 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		if (sm->scale(state, &base, have_prev ? prev : &base, sp, sigma[i],
 		              &core, cur) < 0)
 			goto cleanup;
-		/* Shading is needed only where the tile keeps its pixels, and
-		 * only for a band with a weight (with attention: a weight
-		 * somewhere in the tile).  A layer is the term alone (0 + t is t
-		 * exactly, so the sum is the same as without layers). */
-		float maxf = 1.0f;
-		if (job->attention) {
-			maxf = 0.0f;
-			for (size_t k = 0; k < (size_t)cw * ch && maxf == 0.0f; k++)
-				maxf = attention_falloff(&att, i - 1, dist[k]);
-		}
-		for (int l = 0; l < pl.lights && p0->k[i - 1] != 0 && have_prev &&
-		                maxf > 0.0f; l++) {
+		/* Shading is needed only where the tile keeps its pixels. */
+		bool lit = job->principal > 0 && m->detail_lit;
+		for (int l = 0; l < pl.lights && have_prev && band_shaded(&sh, i - 1);
+		     l++) {
 			const struct shade_params *sp = light(job, l);
-			float *lay = pl.layers < 0 ? NULL
-			           : band + (pl.layers + l * (b + 1) + i) * bplane;
-			float ki = (float)sp->k[i - 1];
-			bool lit = job->principal > 0 && m->detail_lit;
 #pragma omp parallel for schedule(static)
 			for (int y = cy; y < cy + ch; y++) {
 				size_t off = (size_t)y * w + cx;
-				bool direct = !lay && !job->attention;
-				float *dest = direct ? sum[l] : term;
-				if (!direct)
-					memset(term + off, 0, sizeof(float) * (size_t)cw);
+				float *dest = band_dest(&sh, l, i - 1, y);
+				struct field a = field_at(prev, off), c = field_at(cur, off);
 				if (lit && !band_lit(job, g, prev, cur, i - 1, sigma, cx, y,
 				                     cw, off, sp, dest)) {
 #pragma omp atomic write
@@ -476,26 +655,8 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 					continue;
 				}
 				if (!lit)
-					m->detail(prev, cur, i - 1, off, cw, sp, dest);
-				if (direct)
-					continue;
-				float *t = term + off, *s = sum[l] + off,
-				      *o = lay ? lay + (size_t)(y - cy) * bstride : NULL;
-				if (job->attention) {
-					const float *d = dist + (size_t)(y - cy) * cw;
-					float *nm = norm + (size_t)(y - cy) * cw;
-					for (int x = 0; x < cw; x++) {
-						float f = attention_falloff(&att, i - 1, d[x]);
-						t[x] *= f;
-						if (l == 0)
-							nm[x] += ki * f;
-					}
-				}
-				for (int x = 0; x < cw; x++) {
-					if (o)
-						o[x] = t[x];
-					s[x] += t[x];
-				}
+					m->detail(&a, &c, i - 1, 0, cw, sp, dest);
+				band_add(&sh, l, i - 1, y);
 			}
 		}
 		if (lit_failed) {
@@ -510,42 +671,33 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		if (report(pr, done += sm->cost(sigma[i])) < 0)
 			goto cleanup;
 	}
-	size_t hstride = (size_t)w + 2;
 	if (pl.z >= 0)
 		copy_heights(r, cx, cy, cw, ch, band + pl.z * bplane, bstride);
+	if (first <= b) {
+		/* The coarse scales, kept, then shaded row by row with the
+		 * finish. */
+		for (int i = first; i <= b; i++)
+			if (sm->keep(state, &base, i, sigma[i]) < 0)
+				goto cleanup;
+		if (coarse_rows(&sh, state, prev, first) < 0)
+			goto cleanup;
+		for (int i = first; i <= b; i++)
+			done += sm->cost(sigma[i]);
+		if (report(pr, done) < 0)
+			goto cleanup;
+	} else {
 #pragma omp parallel for schedule(static)
-	for (int y = 0; y < ch; y++) {
-		size_t off = (size_t)(cy + y) * w + cx;
-		const float *hz = r->hz + (size_t)(cy + y + 1) * hstride + cx + 1;
-		for (int l = 0; l < pl.lights; l++) {
-			const struct shade_params *sp = light(job, l);
-			float *o = band + l * bplane + (size_t)y * bstride;
-			float *base = NULL;
-			if (pl.layers >= 0) {
-				base = band + (pl.layers + l * (b + 1)) * bplane +
-				       (size_t)y * bstride;
-				m->base(prev, off, cw, sp, base);
-			}
-			if (job->attention) {
-				if (!attention_finish(job, prev, off, cw, sp, sum[l] + off,
-				                      norm + (size_t)y * cw, o, base, bplane)) {
+		for (int y = cy; y < cy + ch; y++) {
+			struct field nb = field_at(prev, (size_t)y * w + cx);
+			if (!finish_row(&sh, &nb, y)) {
 #pragma omp atomic write
-					lit_failed = 1;
-				}
-			} else
-				m->finish(prev, off, cw, sp, sum[l], o);
-			/* Nodata stays nodata in every plane. */
-			for (int x = 0; x < cw; x++)
-				if (isnan(hz[x])) {
-					o[x] = NAN;
-					for (int k = 0; base && k <= b; k++)
-						base[k * bplane + x] = NAN;
-				}
+				lit_failed = 1;
+			}
 		}
-	}
-	if (lit_failed) {
-		error_set("out of memory");
-		goto cleanup;
+		if (lit_failed) {
+			error_set("out of memory");
+			goto cleanup;
+		}
 	}
 	rc = 0;
 cleanup:
@@ -554,11 +706,11 @@ cleanup:
 	field_free(&base);
 	field_free(&fa);
 	field_free(&fb);
-	mem_release(sum[0]);
-	mem_release(sum[1]);
-	mem_release(term);
-	mem_release(dist);
-	mem_release(norm);
+	mem_release(sh.sum[0]);
+	mem_release(sh.sum[1]);
+	mem_release(sh.term);
+	mem_release(sh.dist);
+	mem_release(sh.norm);
 	return rc;
 }
 

@@ -86,6 +86,12 @@ bool render_scale_needed(const struct shade_params *p, int i);
  * either way, in about 2/3 of the fields' memory. */
 bool render_reuses_base(const struct render_job *job);
 
+/* The first of the scales FIRST .. b that are coarse (smooth.h): kept
+ * at a coarser level and shaded row by row, never as full-resolution
+ * fields; b + 1 when there are none (the smoothing has none, a scale is
+ * skipped, or --principal, which needs the neighbours of n_{i+1}). */
+int render_first_coarse(const struct render_job *job);
+
 /* The number of planes delivered per pixel. */
 int render_planes(const struct render_job *job);
 

@@ -25,6 +25,7 @@
  * at the same raster positions whatever the region: tiles of a raster
  * give bit for bit the pixels of the whole render.
  */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,6 +36,12 @@
 #include "mem.h"
 #include "smooth.h"
 #include "smooth_pyramid.h"
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HOT __attribute__((target_clones("avx2", "default")))
+#else
+#define HOT
+#endif
 
 #define MIN_RESIDUAL 1.5
 #define MAX_LEVEL 24
@@ -113,7 +120,13 @@ struct pyramid {
 	double sigma[XS_MAX_SCALES + 1];
 	int reach[XS_MAX_SCALES + 1];
 	int *ix, *iy;        /* REDUCE input indices */
-	float (*wts)[4];     /* B-spline weights per phase, 2^lmax of them */
+	/* B-spline weights per phase of level L: wts + 2^L - 1, 2^L of them */
+	float (*wts)[4];
+	/* Scales kept at their level (smooth.h's coarse scales), by index. */
+	struct {
+		int level;
+		float *c[3];
+	} kept[XS_MAX_SCALES + 1];
 };
 
 static const float binom[5] = { 1 / 16.f, 4 / 16.f, 6 / 16.f, 4 / 16.f,
@@ -139,15 +152,29 @@ static void axis_plan(struct axis *a, int x0, int n, int nr, long margin,
 		a->len[l] = (int)((top << (lmax - l)) + 1);
 }
 
+/* Cubic B-spline weights at fraction T of a level pixel, for samples
+ * k-1, k, k+1, k+2. */
+static void bspline(double t, float w[4])
+{
+	double u = 1 - t;
+	w[0] = (float)(u * u * u / 6);
+	w[1] = (float)((3 * t * t * t - 6 * t * t + 4) / 6);
+	w[2] = (float)((-3 * t * t * t + 3 * t * t + 3 * t + 1) / 6);
+	w[3] = (float)(t * t * t / 6);
+}
+
 static void pyramid_free(struct pyramid *s)
 {
 	if (!s)
 		return;
-	for (int c = 0; c < 3; c++)
+	for (int c = 0; c < 3; c++) {
 		mem_release(s->cur[c]);
+		for (int i = 0; i <= XS_MAX_SCALES; i++)
+			mem_release(s->kept[i].c[c]);
+	}
 	mem_release(s->blurred);
-	mem_release(s->rtmp);
 	mem_release(s->utmp);
+	mem_release(s->rtmp);
 	free(s->ix);
 	free(s->iy);
 	free(s->wts);
@@ -195,21 +222,19 @@ static void *pyramid_start(const struct grid *g, const double *sigma, int b)
 	axis_plan(&s->ax, g->x0, g->w, g->raster_w, margin, s->lmax);
 	axis_plan(&s->ay, g->y0, g->h, g->raster_h, margin, s->lmax);
 	int n1x = s->ax.len[1], n1y = s->ay.len[1];
-	size_t l1 = (size_t)n1x * (size_t)n1y;
 	size_t rt = (size_t)n1x * (size_t)(g->h > n1y ? g->h : n1y);
-	size_t ut = (size_t)g->w * (size_t)n1y;
-	s->blurred = mem_alloc(sizeof(float) * l1);
 	s->rtmp = mem_alloc(sizeof(float) * rt);
-	s->utmp = mem_alloc(sizeof(float) * ut);
 	s->ix = malloc(sizeof(int) * 5 * (size_t)n1x);
 	s->iy = malloc(sizeof(int) * 5 * (size_t)n1y);
-	s->wts = malloc(sizeof(float[4]) << s->lmax);
-	if (!s->blurred || !s->rtmp || !s->utmp || !s->ix ||
-	    !s->iy || !s->wts) {
+	s->wts = malloc(sizeof(float[4]) << (s->lmax + 1));
+	if (!s->rtmp || !s->ix || !s->iy || !s->wts) {
 		pyramid_free(s);
 		error_set("out of memory");
 		return NULL;
 	}
+	for (int L = 0; L <= s->lmax; L++)
+		for (int ph = 0; ph < 1 << L; ph++)
+			bspline((double)ph / (1 << L), s->wts[(1 << L) - 1 + ph]);
 	return s;
 }
 
@@ -286,15 +311,43 @@ static int pyramid_descend(struct pyramid *s, const struct field *base)
 	return 0;
 }
 
-/* Cubic B-spline weights at fraction T of a level pixel, for samples
- * k-1, k, k+1, k+2. */
-static void bspline(double t, float w[4])
+
+/* The cubic B-spline's two passes, one code for a whole scale and for
+ * one row (the same floats either way).  Along x: cells [X0, X1) of the
+ * region from level-L row R, into O. */
+HOT static void upsample_x(const struct pyramid *s, const float *r, int L,
+                           int x0, int x1, float *restrict o)
 {
-	double u = 1 - t;
-	w[0] = (float)(u * u * u / 6);
-	w[1] = (float)((3 * t * t * t - 6 * t * t + 4) / 6);
-	w[2] = (float)((-3 * t * t * t + 3 * t * t + 3 * t + 1) / 6);
-	w[3] = (float)(t * t * t / 6);
+	int step = 1 << L;
+	const float (*wts)[4] = (const float (*)[4])s->wts + step - 1;
+	long ox = s->ax.x0 - s->ax.origin;
+	for (int x = x0; x < x1; x++) {
+		long p = x + ox;
+		int k = (int)(p >> L) - 1;
+		const float *g = wts[p & (step - 1)];
+		o[x - x0] = g[0] * r[k] + g[1] * r[k + 1] + g[2] * r[k + 2] +
+		            g[3] * r[k + 3];
+	}
+}
+
+/* Along y: N cells of the rows R0..R3 (level rows k-1 .. k+2 upsampled
+ * along x) with weights G, into O. */
+HOT static void upsample_y(const float *g, const float *restrict r0,
+                           const float *restrict r1, const float *restrict r2,
+                           const float *restrict r3, int n, float *restrict o)
+{
+	for (int x = 0; x < n; x++)
+		o[x] = g[0] * r0[x] + g[1] * r1[x] + g[2] * r2[x] + g[3] * r3[x];
+}
+
+/* The level row (k - 1 of upsample_y) and the weights of region row Y. */
+static int upsample_at(const struct pyramid *s, int L, int y,
+                       const float **g)
+{
+	int step = 1 << L;
+	long p = y + s->ay.x0 - s->ay.origin;
+	*g = s->wts[step - 1 + (p & (step - 1))];
+	return (int)(p >> L) - 1;
 }
 
 /* OUT (the region, within N) = cubic B-spline of level-L plane LEV. */
@@ -303,39 +356,49 @@ static void upsample_plane(const struct pyramid *s, const float *lev, int L,
 {
 	int nx = s->ax.len[L], w = s->g.w;
 	int xa = n->x0, nw = n->x1 - n->x0;
-	int step = 1 << L;
-	float (*wts)[4] = s->wts;
-	for (int ph = 0; ph < step; ph++)
-		bspline((double)ph / step, wts[ph]);
 	float *t = s->utmp;
-	long ox = s->ax.x0 - s->ax.origin, oy = s->ay.x0 - s->ay.origin;
-	/* Level rows the wanted output rows read: k(y0) - 1 .. k(y1 - 1) + 2 */
-	int j0 = (int)((n->y0 + oy) >> L) - 1;
-	int j1 = (int)((n->y1 - 1 + oy) >> L) + 2;
+	const float *g;
+	/* Level rows the wanted output rows read: k(y0) .. k(y1 - 1) + 3 */
+	int j0 = upsample_at(s, L, n->y0, &g);
+	int j1 = upsample_at(s, L, n->y1 - 1, &g) + 3;
 #pragma omp parallel for schedule(static)
-	for (int j = j0; j <= j1; j++) {
-		const float *r = lev + (size_t)j * nx;
-		float *o = t + (size_t)(j - j0) * nw;
-		for (int x = 0; x < nw; x++) {
-			long p = xa + x + ox;
-			int k = (int)(p >> L) - 1;
-			const float *g = wts[p & (step - 1)];
-			o[x] = g[0] * r[k] + g[1] * r[k + 1] + g[2] * r[k + 2] +
-			       g[3] * r[k + 3];
-		}
-	}
+	for (int j = j0; j <= j1; j++)
+		upsample_x(s, lev + (size_t)j * nx, L, xa, n->x1,
+		           t + (size_t)(j - j0) * nw);
 #pragma omp parallel for schedule(static)
 	for (int y = n->y0; y < n->y1; y++) {
-		long p = y + oy;
-		int k = (int)(p >> L) - 1 - j0;
-		const float *g = wts[p & (step - 1)];
-		const float *r0 = t + (size_t)k * nw, *r1 = r0 + nw, *r2 = r1 + nw,
-		            *r3 = r2 + nw;
-		float *o = out + (size_t)y * w + xa;
-		for (int x = 0; x < nw; x++)
-			o[x] = g[0] * r0[x] + g[1] * r1[x] + g[2] * r2[x] +
-			       g[3] * r3[x];
+		const float *gy;
+		int k = upsample_at(s, L, y, &gy) - j0;
+		const float *r0 = t + (size_t)k * nw;
+		upsample_y(gy, r0, r0 + nw, r0 + 2 * nw, r0 + 3 * nw, nw,
+		           out + (size_t)y * w + xa);
 	}
+}
+
+/* Channel C of the field at level L (made from BASE as needed) blurred
+ * by the residual RES into the level plane OUT. */
+static int level_blur(struct pyramid *s, const struct field *base, int L,
+                      double res, int c, float *out)
+{
+	s->nch = base->w ? 3 : 2;
+	while (s->level < L)
+		if (pyramid_descend(s, base) < 0)
+			return -1;
+	struct gauss kx, ky = { 0 };
+	if (gauss_make(res, s->ax.len[L], &kx) < 0)
+		return -1;
+	if (gauss_make(res, s->ay.len[L], &ky) < 0) {
+		gauss_free(&kx);
+		return -1;
+	}
+	/* The level plane is its own little raster: its edges are the clamped
+	 * zone, farther out than anything kept. */
+	struct grid lg = { s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
+	                   s->ay.len[L] };
+	int rc = gauss_blur(s->cur[c], out, &lg, NULL, &kx, &ky);
+	gauss_free(&kx);
+	gauss_free(&ky);
+	return rc;
 }
 
 static int pyramid_scale(void *state, const struct field *base,
@@ -364,31 +427,123 @@ static int pyramid_scale(void *state, const struct field *base,
 		s->full_sigma = sigma;
 		return smooth_exact_field(from, inc, &s->g, &n, out);
 	}
-	s->nch = base->w ? 3 : 2;
-	while (s->level < L)
-		if (pyramid_descend(s, base) < 0)
-			return -1;
-	struct gauss kx, ky = { 0 };
-	if (gauss_make(res, s->ax.len[L], &kx) < 0)
+	/* Scratch for a scale brought back whole (coarse scales kept and
+	 * read by rows need none): the blurred level 1 at most, and its
+	 * rows upsampled along x. */
+	if (!s->blurred &&
+	    (!(s->blurred = mem_alloc(sizeof(float) * (size_t)s->ax.len[1] *
+	                              (size_t)s->ay.len[1])) ||
+	     !(s->utmp = mem_alloc(sizeof(float) * (size_t)s->g.w *
+	                           (size_t)s->ay.len[1]))))
 		return -1;
-	if (gauss_make(res, s->ay.len[L], &ky) < 0) {
-		gauss_free(&kx);
-		return -1;
-	}
-	/* The level plane is its own little raster: its edges are the clamped
-	 * zone, farther out than anything kept. */
-	struct grid lg = { s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
-	                   s->ay.len[L] };
 	float *dst[3] = { out->p, out->q, out->w };
 	int rc = 0;
-	for (int c = 0; c < s->nch && rc == 0; c++) {
-		rc = gauss_blur(s->cur[c], s->blurred, &lg, NULL, &kx, &ky);
+	for (int c = 0; c < (base->w ? 3 : 2) && rc == 0; c++) {
+		rc = level_blur(s, base, L, res, c, s->blurred);
 		if (rc == 0)
 			upsample_plane(s, s->blurred, L, &n, dst[c]);
 	}
-	gauss_free(&kx);
-	gauss_free(&ky);
 	return rc;
+}
+
+static bool pyramid_coarse(double sigma, int rw, int rh)
+{
+	int L;
+	double r;
+	return use_pyramid(sigma, rw, rh, &L, &r);
+}
+
+static int pyramid_keep(void *state, const struct field *base, int i,
+                        double sigma)
+{
+	struct pyramid *s = state;
+	int L;
+	double res;
+	if (i < 0 || i > XS_MAX_SCALES ||
+	    !use_pyramid(sigma, s->g.raster_w, s->g.raster_h, &L, &res)) {
+		error_set("internal: scale %d is not a pyramid scale", i);
+		return -1;
+	}
+	s->kept[i].level = L;
+	size_t n = (size_t)s->ax.len[L] * (size_t)s->ay.len[L];
+	for (int c = 0; c < (base->w ? 3 : 2); c++) {
+		if (!s->kept[i].c[c] &&
+		    !(s->kept[i].c[c] = mem_alloc(sizeof(float) * n)))
+			return -1;
+		if (level_blur(s, base, L, res, c, s->kept[i].c[c]) < 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* A thread's reader of kept scales' rows: for each kept scale and
+ * channel, the last four level rows upsampled along x (the cells
+ * [X0, X1)), so that consecutive rows upsample each level row once. */
+struct pyramid_rows {
+	const struct pyramid *s;
+	int x0, n;
+	float *ring[XS_MAX_SCALES + 1][3]; /* 4 rows of N each */
+	int tag[XS_MAX_SCALES + 1][3][4];  /* the level row each holds */
+};
+
+static void pyramid_rows_close(void *reader)
+{
+	struct pyramid_rows *r = reader;
+	if (!r)
+		return;
+	for (int i = 0; i <= XS_MAX_SCALES; i++)
+		for (int c = 0; c < 3; c++)
+			free(r->ring[i][c]);
+	free(r);
+}
+
+static void *pyramid_rows_open(const void *state, int x0, int x1)
+{
+	const struct pyramid *s = state;
+	struct pyramid_rows *r = calloc(1, sizeof *r);
+	if (!r)
+		return NULL;
+	r->s = s;
+	r->x0 = x0;
+	r->n = x1 - x0;
+	for (int i = 0; i <= XS_MAX_SCALES; i++)
+		for (int c = 0; c < 3; c++) {
+			for (int k = 0; k < 4; k++)
+				r->tag[i][c][k] = INT_MIN;
+			if (s->kept[i].c[c] &&
+			    !(r->ring[i][c] = malloc(sizeof(float) * 4 * (size_t)r->n))) {
+				pyramid_rows_close(r);
+				return NULL;
+			}
+		}
+	return r;
+}
+
+static void pyramid_row(void *reader, int i, int y, float *p, float *q,
+                        float *w)
+{
+	struct pyramid_rows *r = reader;
+	const struct pyramid *s = r->s;
+	int L = s->kept[i].level, nx = s->ax.len[L], n = r->n;
+	const float *g;
+	int k = upsample_at(s, L, y, &g);
+	float *out[3] = { p, q, w };
+	for (int c = 0; c < 3; c++) {
+		if (!out[c] || !s->kept[i].c[c])
+			continue;
+		const float *rows[4];
+		for (int t = 0; t < 4; t++) {
+			int j = k + t, slot = j & 3;
+			float *dst = r->ring[i][c] + (size_t)slot * n;
+			if (r->tag[i][c][slot] != j) {
+				upsample_x(s, s->kept[i].c[c] + (size_t)j * nx, L, r->x0,
+				           r->x0 + n, dst);
+				r->tag[i][c][slot] = j;
+			}
+			rows[t] = dst;
+		}
+		upsample_y(g, rows[0], rows[1], rows[2], rows[3], n, out[c]);
+	}
 }
 
 static void pyramid_stop(void *state)
@@ -471,4 +626,9 @@ const struct smooth_method smooth_pyramid = {
 	.cost = pyramid_cost,
 	.describe = pyramid_describe,
 	.halo = pyramid_halo,
+	.coarse = pyramid_coarse,
+	.keep = pyramid_keep,
+	.rows_open = pyramid_rows_open,
+	.row = pyramid_row,
+	.rows_close = pyramid_rows_close,
 };

@@ -871,6 +871,68 @@ static void case_reuse(void)
 	free(dy);
 }
 
+/* Coarse scales shaded row by row from the levels they are kept at give
+ * the very floats of a render that brings each back as a whole field:
+ * with and without holes, two lights, layers and attention, in one tile
+ * and in many. */
+static void case_coarse(void)
+{
+	enum { W = 203, H = 149 };
+	static float z[W * H];
+	for (int y = 0; y < H; y++)
+		for (int x = 0; x < W; x++)
+			z[y * W + x] = (float)(50 * sin(0.067 * x) * cos(0.059 * y) +
+			                       0.3 * y + ((x * 5 + y * 7) % 13));
+	double *dx = constant_rows(H, 10), *dy = constant_rows(H, 10);
+	struct smooth_method whole = smooth_pyramid;
+	whole.coarse = NULL;
+	for (int t = 0; t < 8; t++) {
+		CASE_BEGIN();
+		if (t == 4)
+			for (int y = 40; y < 52; y++)
+				for (int x = 90; x < 121; x++)
+					z[y * W + x] = NAN;
+		struct opts o = defaults("exaggerated");
+		o.b = 10;               /* scales 5 .. 10 coarse, levels 1 to 3 */
+		struct render_job job;
+		make_job(&o, z, W, H, dx, dy, &job);
+		job.smooth = &smooth_pyramid;
+		CHECK_INT(render_first_coarse(&job), 5);
+		job.lights = 2;
+		job.shade2 = job.shade;
+		shade_light(45, 45, job.shade2.l);
+		job.layers = t & 2;
+		struct attention att = { .fx = 120, .fy = 60, .radius = 400,
+		                         .dx = 10, .dy = 10 };
+		if (t & 4 && !(t & 2))
+			job.attention = &att;
+		job.mem_limit = t & 1 ? 256.0 * 1024 : 0;      /* tiles, or one */
+		int np = render_planes(&job);
+		size_t n = (size_t)W * H * np;
+		struct collect_planes a = { malloc(sizeof(float) * n), W, H, np, 0 },
+		                      k = { malloc(sizeof(float) * n), W, H, np, 0 };
+		CHECK_INT(render_run(&job, collect_all, &a, NULL, NULL), 0);
+		job.smooth = &whole;
+		CHECK_INT(render_first_coarse(&job), o.b + 1);
+		CHECK_INT(render_run(&job, collect_all, &k, NULL, NULL), 0);
+		size_t diff = 0, nan = 0;
+		for (size_t i = 0; i < n; i++) {
+			diff += !((isnan(a.c[i]) && isnan(k.c[i])) || a.c[i] == k.c[i]);
+			nan += isnan(a.c[i]);
+		}
+		CHECK_INT(diff, 0);
+		CHECK(t < 4 || nan > 0, "the hole is nodata");
+		free(a.c);
+		free(k.c);
+		CASE_END("coarse scales by rows = whole fields, bit for bit (%s%s%s, "
+		         "%s)", t >= 4 ? "holes" : "no holes",
+		         t & 2 ? ", layers" : "", job.attention ? ", attention" : "",
+		         t & 1 ? "tiles" : "one tile");
+	}
+	free(dx);
+	free(dy);
+}
+
 /* Tile after tile, buffers of a kind differ by a row: the pool gives
  * the released one back for a request of the same size in whole huge
  * pages, instead of keeping both (RSS grew by a quarter at 8192^2). */
@@ -908,6 +970,7 @@ int main(void)
 	case_row_spacing();
 	case_contract();
 	case_reuse();
+	case_coarse();
 	case_pool();
 	return unit_exit();
 }
