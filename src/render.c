@@ -405,21 +405,28 @@ struct shading {
 	int cx, cy, cw, ch, w;
 	float *band;               /* the core's planes, BSTRIDE, BPLANE */
 	size_t bstride, bplane;
-	float *sum[2], *term;      /* region-sized; rows of the core used */
+	float *term;               /* layers, attention: per core cell */
 	float *dist, *norm;        /* attention, per core cell */
 	struct attention att;
 	const float *hz;           /* heights, for the nodata mask */
 };
 
+/* The sum of the detail terms of region row Y for light L: light L's
+ * plane of the core, which finish_row() turns into c in place. */
+static float *sum_row(const struct shading *sh, int l, int y)
+{
+	return sh->band + l * sh->bplane + (size_t)(y - sh->cy) * sh->bstride;
+}
+
 /* Where detail term I of region row Y goes for light L: straight into the
  * sum, or (layers, attention) into a zeroed term row for band_add(). */
 static float *band_dest(const struct shading *sh, int l, int i, int y)
 {
-	size_t off = (size_t)y * sh->w + sh->cx;
 	if (sh->pl.layers < 0 && !sh->job->attention)
-		return sh->sum[l] + off;
-	memset(sh->term + off, 0, sizeof(float) * (size_t)sh->cw);
-	return sh->term + off;
+		return sum_row(sh, l, y);
+	float *t = sh->term + (size_t)(y - sh->cy) * sh->cw;
+	memset(t, 0, sizeof(float) * (size_t)sh->cw);
+	return t;
 }
 
 /* The term row of band_dest(), weighted by attention, kept as its layer
@@ -431,8 +438,8 @@ static void band_add(const struct shading *sh, int l, int i, int y)
 	if (sh->pl.layers < 0 && !job->attention)
 		return;
 	int cw = sh->cw, b = job->shade.b;
-	size_t off = (size_t)y * sh->w + sh->cx, k = (size_t)(y - sh->cy);
-	float *t = sh->term + off, *s = sh->sum[l] + off;
+	size_t k = (size_t)(y - sh->cy);
+	float *t = sh->term + k * cw, *s = sum_row(sh, l, y);
 	float *o = sh->pl.layers < 0 ? NULL
 	         : sh->band + (sh->pl.layers + l * (b + 1) + i + 1) * sh->bplane +
 	           k * sh->bstride;
@@ -476,7 +483,7 @@ static bool finish_row(const struct shading *sh, const struct field *nb, int y)
 	const struct render_job *job = sh->job;
 	const struct shade_method *m = job->method;
 	int cw = sh->cw, b = job->shade.b;
-	size_t off = (size_t)y * sh->w + sh->cx, k = (size_t)(y - sh->cy);
+	size_t k = (size_t)(y - sh->cy);
 	const float *hz = sh->hz + (size_t)(y + 1) * (sh->w + 2) + sh->cx + 1;
 	bool ok = true;
 	for (int l = 0; l < sh->pl.lights; l++) {
@@ -489,11 +496,11 @@ static bool finish_row(const struct shading *sh, const struct field *nb, int y)
 			m->base(nb, 0, cw, sp, base);
 		}
 		if (job->attention)
-			ok = attention_finish(job, nb, 0, cw, sp, sh->sum[l] + off,
+			ok = attention_finish(job, nb, 0, cw, sp, o,
 			                      sh->norm + k * cw, o, base, sh->bplane) &&
 			     ok;
 		else
-			m->finish(nb, 0, cw, sp, sh->sum[l] + off, o);
+			m->finish(nb, 0, cw, sp, o, o);
 		/* Nodata stays nodata in every plane. */
 		for (int x = 0; x < cw; x++)
 			if (isnan(hz[x])) {
@@ -591,10 +598,8 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	if (field_alloc(&base, n, r->holes) < 0 ||
 	    (first > 1 && field_alloc(&fa, n, r->holes) < 0) ||
 	    (first > 1 && !reuse && field_alloc(&fb, n, r->holes) < 0) ||
-	    !(sh.sum[0] = mem_calloc(n * sizeof(float))) ||
-	    (pl.lights == 2 && !(sh.sum[1] = mem_calloc(n * sizeof(float)))) ||
 	    ((pl.layers >= 0 || job->attention) &&
-	     !(sh.term = mem_calloc(n * sizeof(float)))) ||
+	     !(sh.term = mem_alloc(sizeof(float) * (size_t)cw * ch))) ||
 	    (job->attention &&
 	     (!(sh.dist = mem_alloc(sizeof(float) * (size_t)cw * ch)) ||
 	      !(sh.norm = mem_calloc(sizeof(float) * (size_t)cw * ch)))) ||
@@ -603,8 +608,12 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	if (base_field(r, &base) < 0 || (reuse && sm->prepare(state, &base) < 0) ||
 	    report(pr, done) < 0)
 		goto cleanup;
-	/* Layers start at 0: a band that is not shaded (no weight, or none
-	 * on this tile) is a layer of zeros. */
+	/* The sums start at 0, and so do the layers: a band that is not
+	 * shaded (no weight, or none on this tile) is a layer of zeros. */
+	for (int k = 0; k < pl.lights; k++)
+		for (int y = 0; y < ch; y++)
+			memset(band + k * bplane + (size_t)y * bstride, 0,
+			       sizeof(float) * (size_t)cw);
 	for (int k = 0; pl.layers >= 0 && k < pl.lights * (b + 1); k++)
 		for (int y = 0; y < ch; y++)
 			memset(band + (pl.layers + k) * bplane + (size_t)y * bstride, 0,
@@ -677,7 +686,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		/* The coarse scales, kept, then shaded row by row with the
 		 * finish. */
 		for (int i = first; i <= b; i++)
-			if (sm->keep(state, &base, i, sigma[i]) < 0)
+			if (sm->keep(state, &base, i, sigma[i], &core) < 0)
 				goto cleanup;
 		if (coarse_rows(&sh, state, prev, first) < 0)
 			goto cleanup;
@@ -706,8 +715,6 @@ cleanup:
 	field_free(&base);
 	field_free(&fa);
 	field_free(&fb);
-	mem_release(sh.sum[0]);
-	mem_release(sh.sum[1]);
 	mem_release(sh.term);
 	mem_release(sh.dist);
 	mem_release(sh.norm);

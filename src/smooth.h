@@ -61,14 +61,16 @@ struct smooth_method {
 	 * brought to full resolution a row at a time, so that the renderer
 	 * shades them without full-resolution fields.  COARSE: whether scale
 	 * SIGMA is one on a RW x RH raster.  KEEP: make scale I (1 .. b) of
-	 * width SIGMA and keep it (from BASE, or from what PREPARE made).
+	 * width SIGMA and keep what its cells within NEED take (from BASE, or
+	 * from what PREPARE made).
 	 * ROWS_OPEN: one thread's reader of cells [X0, X1) of the kept
 	 * scales' rows (NULL when out of memory); ROW: region row Y of kept
 	 * scale I into P, Q and (with the weight channel) W, the same floats
 	 * as SCALE gives there, cheapest in order of Y; ROWS_CLOSE frees the
 	 * reader. */
 	bool (*coarse)(double sigma, int rw, int rh);
-	int (*keep)(void *state, const struct field *base, int i, double sigma);
+	int (*keep)(void *state, const struct field *base, int i, double sigma,
+	            const struct rect *need);
 	void *(*rows_open)(const void *state, int x0, int x1);
 	void (*row)(void *reader, int i, int y, float *p, float *q, float *w);
 	void (*rows_close)(void *reader);

@@ -125,6 +125,7 @@ struct pyramid {
 	/* Scales kept at their level (smooth.h's coarse scales), by index. */
 	struct {
 		int level;
+		int x0, y0, w, h;  /* the level samples kept: [x0, x0 + w) .. */
 		float *c[3];
 	} kept[XS_MAX_SCALES + 1];
 };
@@ -314,16 +315,17 @@ static int pyramid_descend(struct pyramid *s, const struct field *base)
 
 /* The cubic B-spline's two passes, one code for a whole scale and for
  * one row (the same floats either way).  Along x: cells [X0, X1) of the
- * region from level-L row R, into O. */
-HOT static void upsample_x(const struct pyramid *s, const float *r, int L,
-                           int x0, int x1, float *restrict o)
+ * region from level-L row R, whose first sample is level column C0,
+ * into O. */
+HOT static void upsample_x(const struct pyramid *s, const float *r, int c0,
+                           int L, int x0, int x1, float *restrict o)
 {
 	int step = 1 << L;
 	const float (*wts)[4] = (const float (*)[4])s->wts + step - 1;
 	long ox = s->ax.x0 - s->ax.origin;
 	for (int x = x0; x < x1; x++) {
 		long p = x + ox;
-		int k = (int)(p >> L) - 1;
+		int k = (int)(p >> L) - 1 - c0;
 		const float *g = wts[p & (step - 1)];
 		o[x - x0] = g[0] * r[k] + g[1] * r[k + 1] + g[2] * r[k + 2] +
 		            g[3] * r[k + 3];
@@ -363,7 +365,7 @@ static void upsample_plane(const struct pyramid *s, const float *lev, int L,
 	int j1 = upsample_at(s, L, n->y1 - 1, &g) + 3;
 #pragma omp parallel for schedule(static)
 	for (int j = j0; j <= j1; j++)
-		upsample_x(s, lev + (size_t)j * nx, L, xa, n->x1,
+		upsample_x(s, lev + (size_t)j * nx, 0, L, xa, n->x1,
 		           t + (size_t)(j - j0) * nw);
 #pragma omp parallel for schedule(static)
 	for (int y = n->y0; y < n->y1; y++) {
@@ -378,7 +380,7 @@ static void upsample_plane(const struct pyramid *s, const float *lev, int L,
 /* Channel C of the field at level L (made from BASE as needed) blurred
  * by the residual RES into the level plane OUT. */
 static int level_blur(struct pyramid *s, const struct field *base, int L,
-                      double res, int c, float *out)
+                      double res, int c, const struct rect *need, float *out)
 {
 	s->nch = base->w ? 3 : 2;
 	while (s->level < L)
@@ -395,10 +397,17 @@ static int level_blur(struct pyramid *s, const struct field *base, int L,
 	 * zone, farther out than anything kept. */
 	struct grid lg = { s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
 	                   s->ay.len[L] };
-	int rc = gauss_blur(s->cur[c], out, &lg, NULL, &kx, &ky);
+	int rc = gauss_blur(s->cur[c], out, &lg, need, &kx, &ky);
 	gauss_free(&kx);
 	gauss_free(&ky);
 	return rc;
+}
+
+/* The blurred level plane, as large as level 1. */
+static float *blurred_plane(const struct pyramid *s)
+{
+	return mem_alloc(sizeof(float) * (size_t)s->ax.len[1] *
+	                 (size_t)s->ay.len[1]);
 }
 
 static int pyramid_scale(void *state, const struct field *base,
@@ -427,19 +436,16 @@ static int pyramid_scale(void *state, const struct field *base,
 		s->full_sigma = sigma;
 		return smooth_exact_field(from, inc, &s->g, &n, out);
 	}
-	/* Scratch for a scale brought back whole (coarse scales kept and
-	 * read by rows need none): the blurred level 1 at most, and its
-	 * rows upsampled along x. */
-	if (!s->blurred &&
-	    (!(s->blurred = mem_alloc(sizeof(float) * (size_t)s->ax.len[1] *
-	                              (size_t)s->ay.len[1])) ||
-	     !(s->utmp = mem_alloc(sizeof(float) * (size_t)s->g.w *
-	                           (size_t)s->ay.len[1]))))
+	/* Scratch for a scale brought back whole: its rows upsampled along
+	 * x. */
+	if ((!s->blurred && !(s->blurred = blurred_plane(s))) ||
+	    (!s->utmp && !(s->utmp = mem_alloc(sizeof(float) * (size_t)s->g.w *
+	                                       (size_t)s->ay.len[1]))))
 		return -1;
 	float *dst[3] = { out->p, out->q, out->w };
 	int rc = 0;
 	for (int c = 0; c < (base->w ? 3 : 2) && rc == 0; c++) {
-		rc = level_blur(s, base, L, res, c, s->blurred);
+		rc = level_blur(s, base, L, res, c, NULL, s->blurred);
 		if (rc == 0)
 			upsample_plane(s, s->blurred, L, &n, dst[c]);
 	}
@@ -454,7 +460,7 @@ static bool pyramid_coarse(double sigma, int rw, int rh)
 }
 
 static int pyramid_keep(void *state, const struct field *base, int i,
-                        double sigma)
+                        double sigma, const struct rect *need)
 {
 	struct pyramid *s = state;
 	int L;
@@ -464,14 +470,32 @@ static int pyramid_keep(void *state, const struct field *base, int i,
 		error_set("internal: scale %d is not a pyramid scale", i);
 		return -1;
 	}
+	/* The level samples the cells of NEED read: upsample_x's columns
+	 * k - 1 .. k + 2 and upsample_y's rows, from the first cell's to the
+	 * last's. */
+	long ox = s->ax.x0 - s->ax.origin, oy = s->ay.x0 - s->ay.origin;
+	struct rect lr = { (int)((need->x0 + ox) >> L) - 1,
+	                   (int)((need->y0 + oy) >> L) - 1,
+	                   (int)((need->x1 - 1 + ox) >> L) + 3,
+	                   (int)((need->y1 - 1 + oy) >> L) + 3 };
+	int kw = lr.x1 - lr.x0, kh = lr.y1 - lr.y0, nx = s->ax.len[L];
 	s->kept[i].level = L;
-	size_t n = (size_t)s->ax.len[L] * (size_t)s->ay.len[L];
+	s->kept[i].x0 = lr.x0;
+	s->kept[i].y0 = lr.y0;
+	s->kept[i].w = kw;
+	s->kept[i].h = kh;
+	if (!s->blurred && !(s->blurred = blurred_plane(s)))
+		return -1;
 	for (int c = 0; c < (base->w ? 3 : 2); c++) {
-		if (!s->kept[i].c[c] &&
-		    !(s->kept[i].c[c] = mem_alloc(sizeof(float) * n)))
+		mem_release(s->kept[i].c[c]);
+		if (!(s->kept[i].c[c] = mem_alloc(sizeof(float) * (size_t)kw * kh)))
 			return -1;
-		if (level_blur(s, base, L, res, c, s->kept[i].c[c]) < 0)
+		if (level_blur(s, base, L, res, c, &lr, s->blurred) < 0)
 			return -1;
+		for (int y = 0; y < kh; y++)
+			memcpy(s->kept[i].c[c] + (size_t)y * kw,
+			       s->blurred + (size_t)(lr.y0 + y) * nx + lr.x0,
+			       sizeof(float) * (size_t)kw);
 	}
 	return 0;
 }
@@ -524,7 +548,7 @@ static void pyramid_row(void *reader, int i, int y, float *p, float *q,
 {
 	struct pyramid_rows *r = reader;
 	const struct pyramid *s = r->s;
-	int L = s->kept[i].level, nx = s->ax.len[L], n = r->n;
+	int L = s->kept[i].level, n = r->n;
 	const float *g;
 	int k = upsample_at(s, L, y, &g);
 	float *out[3] = { p, q, w };
@@ -536,8 +560,9 @@ static void pyramid_row(void *reader, int i, int y, float *p, float *q,
 			int j = k + t, slot = j & 3;
 			float *dst = r->ring[i][c] + (size_t)slot * n;
 			if (r->tag[i][c][slot] != j) {
-				upsample_x(s, s->kept[i].c[c] + (size_t)j * nx, L, r->x0,
-				           r->x0 + n, dst);
+				upsample_x(s, s->kept[i].c[c] +
+				                  (size_t)(j - s->kept[i].y0) * s->kept[i].w,
+				           s->kept[i].x0, L, r->x0, r->x0 + n, dst);
 				r->tag[i][c][slot] = j;
 			}
 			rows[t] = dst;
