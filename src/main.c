@@ -41,6 +41,9 @@ static int same_file(const char *a, const char *b)
  * the same signal.  Only async-signal-safe calls here. */
 static char temp_path[4096], stage_path[4096];
 
+/* The steepest |slope| real terrain has, with margin (see the warning). */
+#define STEEPEST_TERRAIN 100.0
+
 static void on_signal(int sig)
 {
 	if (temp_path[0])
@@ -486,6 +489,8 @@ static int run(const struct options *o)
 	/* Tiles must all carry the weight channel if any cell is nodata. */
 	if (job.method->multiscale && dem_may_have_holes(d, &job.holes) < 0)
 		goto fail;
+	double steepest = 0;
+	job.steepest = &steepest;
 	struct tiles plan;
 	render_plan(&job, &plan);
 	if (job.mem_limit > 0 && plan.peak > job.mem_limit)
@@ -506,6 +511,16 @@ static int run(const struct options *o)
 			goto fail;
 	} else if (render_run(&job, NULL, &sink, msg_progress, &ticks) < 0)
 		goto fail;
+	/* Slopes past 100 (89.4 degrees) are no terrain: a spike or an
+	 * undeclared nodata value, near which the fast smoothings' kernel
+	 * tails (about 1e-4 of the peak off the Gaussian's) outweigh the
+	 * terrain around. */
+	if (job.method->multiscale && strcmp(job.smooth->name, "exact") != 0 &&
+	    steepest > STEEPEST_TERRAIN)
+		msg_warning("%s: slopes up to %.3g (a spike, or a nodata value not "
+		            "declared as such?): near them --smooth %s can differ "
+		            "from --smooth exact by several levels", o->input,
+		            steepest, job.smooth->name);
 	struct output *o2 = out;
 	out = NULL;
 	int rc = output_commit(o2);

@@ -148,3 +148,19 @@ void normals_curvature_row(const float *up, const float *mid,
 		        ? normals_mean_curvature(win, zfactor, dx, dy) : NAN;
 	}
 }
+
+void normals_bound_slopes(double *zx, double *zy, int w)
+{
+	for (int x = 0; x < w; x++) {
+		double a = zx[x], b = zy[x];
+		if (!(fabs(a) > NORMALS_STEEPEST || fabs(b) > NORMALS_STEEPEST))
+			continue;          /* also NaN */
+		if (isinf(a) || isinf(b)) {
+			a = isinf(a) ? copysign(1.0, a) : 0.0;
+			b = isinf(b) ? copysign(1.0, b) : 0.0;
+		}
+		double g = fmax(fabs(a), fabs(b));
+		zx[x] = a / g * NORMALS_STEEPEST;
+		zy[x] = b / g * NORMALS_STEEPEST;
+	}
+}

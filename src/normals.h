@@ -20,6 +20,13 @@ void normals_fill_edges(float *padded, int w, bool left, bool right,
 void normals_extrapolate_row(const float *edge, const float *inner, int w,
                              float *padded);
 
+/* Slopes steeper than 1e15 (vertical for every purpose) brought down to
+ * 1e15 in the same direction, an infinite one taken as the direction of
+ * its sign, for the W cells of ZX, ZY (NaN stays NaN): squares and sums of
+ * slopes then never overflow, whatever the heights and -z. */
+#define NORMALS_STEEPEST 1e15
+void normals_bound_slopes(double *zx, double *zy, int w);
+
 /* Horn's slopes of one row from three padded rows (UP is north).  TOP and
  * BOTTOM say that UP or DOWN is an extrapolated row, LEFT and RIGHT that
  * the row's first or last cell is on the raster's edge; at the four

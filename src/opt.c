@@ -1,5 +1,6 @@
 /* opt.c - the option table, parsing and --help. */
 #include <errno.h>
+#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -18,6 +19,10 @@
 
 /* Numbers whose range is open at one end use the nearest double. */
 #define BIG 1e300
+/* The gain and the contrast multiply float terms: beyond this, a term
+ * of 0 would become inf * 0. */
+#define GAIN_MAX 1e9
+#define MAX_SIZE (1024.0 * 1024 * 1024 * 1024 * 1024)
 
 enum {
 	O_METHOD = 'm', O_ZFACTOR = 'z', O_SCALE = 's', O_EXAG = 'a',
@@ -51,7 +56,7 @@ static const struct opt_entry table[] = {
 	  "light altitude above the horizon, 0..90 (default 45)",
 	  { "alt", "altitude" }, O_ALT },
 	{ NULL, "-a, --exaggeration", "A",
-	  "soft-toon gain a, >= 0 (default 30; 3 for -m curvature)",
+	  "soft-toon gain a, 0..1e9 (default 30; 3 for -m curvature)",
 	  { "exaggeration" }, O_EXAG },
 	{ NULL, "-n, --scales", "N",
 	  "number of smoothing scales b, 1..16 (default: from the raster size)",
@@ -63,7 +68,7 @@ static const struct opt_entry table[] = {
 	  "band weights k_i proportional to sigma_i^P, -10..10 (default -0.5)",
 	  { "power" }, O_POWER },
 	{ NULL, "--contrast", "K",
-	  "sum of the band weights, >= 0 (default 1)", { "contrast" },
+	  "sum of the band weights, 0..1e9 (default 1)", { "contrast" },
 	  O_CONTRAST },
 	{ NULL, "--smooth", "NAME",
 	  "how the smoothed normals are computed: pyramid (default), exact or recursive",
@@ -168,8 +173,15 @@ int opt_number(const char *option, const char *text, double lo, double hi,
 	char *end;
 	errno = 0;
 	double v = strtod(text, &end);
-	if (*text == '\0' || *end != '\0' || end == text) {
+	/* Decimal only: strtod also reads hexadecimal ("0x10"). */
+	if (*text == '\0' || *end != '\0' || end == text ||
+	    strpbrk(text, "xX")) {
 		error_set("%s: '%s' is not a number", option, text);
+		return -1;
+	}
+	if (errno == ERANGE && fabs(v) < 1.0) {
+		error_set("%s: %s is out of range (a value other than 0 must be at "
+		          "least %g in size)", option, text, DBL_MIN);
 		return -1;
 	}
 	if (!isfinite(v) || errno == ERANGE) {
@@ -211,6 +223,10 @@ int opt_size(const char *option, const char *text, double lo, double *out)
 		return -1;
 	}
 	v *= mult;
+	if (v > MAX_SIZE) {
+		error_set("%s: %s is too large (at most 1024T)", option, text);
+		return -1;
+	}
 	if (v < lo) {
 		error_set("%s: %s is too small (at least %.0f MiB)", option, text,
 		          lo / (1024.0 * 1024));
@@ -220,22 +236,27 @@ int opt_size(const char *option, const char *text, double lo, double *out)
 	return 0;
 }
 
-/* "A,B,C,D" (what join_windows makes of the N values) into V. */
+/* "A,B,C,D" (what join_windows makes of the N values) into V; an empty
+ * value is a value that is not a number. */
 static int n_numbers(const char *option, const char *text, int want,
                      double *v)
 {
-	char buf[512], *save = NULL;
+	char buf[512];
 	int n = 0;
 	snprintf(buf, sizeof buf, "%s", text);
-	for (char *t = strtok_r(buf, ",", &save); t;
-	     t = strtok_r(NULL, ",", &save)) {
-		if (n == want)
+	for (char *t = buf; t; n++) {
+		char *comma = strchr(t, ',');
+		if (comma)
+			*comma = '\0';
+		if (n == want) {
+			n++;
 			break;
+		}
 		if (opt_number(option, t, -BIG, BIG, &v[n]) < 0)
 			return -1;
-		n++;
+		t = comma ? comma + 1 : NULL;
 	}
-	if (n != want || strtok_r(NULL, ",", &save)) {
+	if (n != want) {
 		error_set("%s: needs %d values", option, want);
 		return -1;
 	}
@@ -310,7 +331,7 @@ static int take(int id, const char *arg, struct options *o)
 		return positive("-s", arg, BIG, &o->scale);
 	case O_EXAG:
 		o->has_exaggeration = true;
-		return opt_number("-a", arg, 0, BIG, &o->exaggeration);
+		return opt_number("-a", arg, 0, GAIN_MAX, &o->exaggeration);
 	case O_SCALES:
 		return opt_integer("-n", arg, 1, XS_MAX_SCALES, &o->scales);
 	case O_SIGMA:
@@ -318,7 +339,7 @@ static int take(int id, const char *arg, struct options *o)
 	case O_POWER:
 		return opt_number("-p", arg, -10, 10, &o->power);
 	case O_CONTRAST:
-		return opt_number("--contrast", arg, 0, BIG, &o->contrast);
+		return opt_number("--contrast", arg, 0, GAIN_MAX, &o->contrast);
 	case O_BAND:
 		return opt_integer("-b", arg, 1, 1000000, &o->band);
 	case O_OF:

@@ -25,6 +25,7 @@ struct region {
 	struct grid g;
 	int holes;
 	float *hz;             /* heights with a 1-cell border: (w+2) x (h+2) */
+	double steepest;       /* the largest |slope| seen, over all tiles */
 };
 
 /* Where each plane of render_planes() is. */
@@ -194,6 +195,7 @@ static void slopes_row(const struct region *r, struct slopes *s, int y)
 	normals_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
 	            g->x0 + g->w == g->raster_w, j->zfactor / (8.0 * j->dx[Y]),
 	            j->zfactor / (8.0 * j->dy[Y]), s->zx, s->zy);
+	normals_bound_slopes(s->zx, s->zy, g->w);
 	if (j->method->curved)
 		normals_curvature_row(up, mid, down, g->w, Y == 0, Y == H - 1,
 		                      g->x0 == 0, g->x0 + g->w == g->raster_w,
@@ -261,10 +263,11 @@ static inline float slope_float(double v)
 
 /* The finest field m_0 = (-w zx, -w zy, w) of the region, rows in
  * parallel, each thread with its own scratch. */
-static int base_field(const struct region *r, struct field *base)
+static int base_field(struct region *r, struct field *base)
 {
 	int w = r->g.w, failed = 0;
-#pragma omp parallel
+	double steepest = 0;
+#pragma omp parallel reduction(max : steepest)
 	{
 		struct slopes s;
 		int ok_s = slopes_open(&s, w) == 0;
@@ -278,8 +281,14 @@ static int base_field(const struct region *r, struct field *base)
 				continue;
 			slopes_row(r, &s, y);
 			size_t off = (size_t)y * (size_t)w;
+			/* Rows by a pole, a hundredth as wide as high, are steep by
+			 * their geometry: not counted. */
+			int Y = r->g.y0 + y;
+			bool count = r->job->dx[Y] >= 0.01 * r->job->dy[Y];
 			for (int x = 0; x < w; x++) {
 				int ok = !isnan(s.zx[x]);
+				if (ok && count)
+					steepest = fmax(steepest, fmax(fabs(s.zx[x]), fabs(s.zy[x])));
 				base->p[off + x] = ok ? slope_float(-s.zx[x]) : 0.0f;
 				base->q[off + x] = ok ? slope_float(-s.zy[x]) : 0.0f;
 				if (base->w)
@@ -289,6 +298,7 @@ static int base_field(const struct region *r, struct field *base)
 		if (ok_s)
 			slopes_close(&s);
 	}
+	r->steepest = fmax(r->steepest, steepest);
 	return failed ? -1 : 0;
 }
 
@@ -838,6 +848,8 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 				goto cleanup;
 	}
 	rc = 0;
+	if (job->steepest)
+		*job->steepest = r.steepest;
 cleanup:
 	region_close(&r);
 	mem_release(band);

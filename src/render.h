@@ -71,6 +71,10 @@ struct render_job {
 	 * render_run gathers float rows.  Tiles are cut on multiples of
 	 * ALIGN_W x ALIGN_H pixels of the window where that fits (the
 	 * output's blocks; 0: anywhere). */
+	/* When set, receives the largest |zx| or |zy| of the cells the
+	 * multiscale methods smoothed (a measure of spikes and undeclared
+	 * nodata values). */
+	double *steepest;
 	render_block_sink block_sink;
 	double band_bytes, tile_bytes;
 	int align_w, align_h;

@@ -4,6 +4,9 @@
 . "$SRCDIR/tests/lib.sh"
 DEM=$SAMPLES/radial-hill.tif
 O=$WORK/out.tif
+# every input given to a failing run is checked unchanged at the end
+inputs_sum() { md5sum "$DEM" "$WORK"/in.tif "$WORK"/half.tif "$WORK"/random.tif 2> /dev/null; }
+dem_before=$(md5sum < "$DEM")
 
 expect_error "missing input" 1 "nope.tif: no such file" -- -q "$WORK/nope.tif" "$O"
 no_leftovers "$O" && ok "missing input: no output" || bad "missing input left output"
@@ -19,6 +22,23 @@ sed -i 's|<GeoTransform>.*</GeoTransform>|<GeoTransform>500000, 10, 2, 5002560, 
 expect_error "rotated geotransform" 1 "rotated or sheared" -- -q "$WORK/rot.vrt" "$O"
 gdal_translate -q -ot CFloat32 "$DEM" "$WORK/complex.tif"
 expect_error "complex band" 1 "data type CFloat32" -- -q "$WORK/complex.tif" "$O"
+# a raster with no bands: a netCDF of two variables (subdatasets)
+if [ -n "$PYTHON" ] && "$PYTHON" - "$WORK/two.nc" <<'EOF_PY' 2> /dev/null
+import sys
+import numpy as np
+from osgeo import gdal
+ds = gdal.GetDriverByName('netCDF').CreateMultiDimensional(sys.argv[1])
+rg = ds.GetRootGroup()
+dims = [rg.CreateDimension('y', None, None, 4), rg.CreateDimension('x', None, None, 5)]
+for name in ('a', 'b'):
+    rg.CreateMDArray(name, dims, gdal.ExtendedDataType.Create(gdal.GDT_Float32)).Write(
+        np.zeros((4, 5), dtype=np.float32))
+EOF_PY
+then
+	expect_error "raster with no bands" 1 "two.nc: the raster has no bands" -- -q "$WORK/two.nc" "$O"
+else
+	echo "note: no Python with GDAL's netCDF driver, no-bands case skipped"
+fi
 expect_error "band out of range" 1 "band 2 requested, the raster has 1" -- -q -b 2 "$DEM" "$O"
 expect_error "output in a missing folder" 1 "nodir/out.tif: cannot create" -- -q "$DEM" "$WORK/nodir/out.tif"
 expect_error "output is input" 1 "OUTPUT is the INPUT" -- -q "$DEM" "$DEM"
@@ -31,6 +51,7 @@ no_leftovers "$O" && ok "no output after errors" || bad "output left behind"
 # a TIFF cut in half: the header reads, the pixels do not
 size=$(stat -c %s "$DEM")
 head -c $((size / 2)) "$DEM" > "$WORK/half.tif"
+inputs_before=$(inputs_sum)
 expect_error "TIFF cut in half" 1 "half.tif: (read error|cannot read)" -- -q "$WORK/half.tif" "$O"
 no_leftovers "$O" && ok "TIFF cut in half: no output left" || bad "TIFF cut in half left output"
 expect_error "output is a device" 1 "/dev/full: exists and is not a regular file" -- -q "$DEM" /dev/full
@@ -45,18 +66,34 @@ if mount -t tmpfs -o size=200k tmpfs "$WORK/small" 2> /dev/null; then
 else
 	echo "note: cannot mount a small tmpfs here, full-disk case skipped"
 fi
-# a read-only folder (meaningless for root, who writes anywhere)
+# a read-only folder: by its mode, or (root writes anywhere) a read-only
+# tmpfs where the machine lets us mount one
+mkdir "$WORK/ro"
 if [ "$(id -u)" -ne 0 ]; then
-	mkdir "$WORK/ro" && chmod 555 "$WORK/ro"
+	chmod 555 "$WORK/ro"
 	expect_error "read-only folder" 1 "ro/out.tif: cannot create" -- -q "$DEM" "$WORK/ro/out.tif"
+elif mount -t tmpfs -o ro,size=64k tmpfs "$WORK/ro" 2> /dev/null; then
+	expect_error "read-only file system" 1 "ro/out.tif: cannot create: .*Read-only" -- -q "$DEM" "$WORK/ro/out.tif"
+	umount "$WORK/ro"
 else
-	echo "note: running as root, read-only folder case skipped"
+	echo "note: root and no read-only mount here, read-only folder case skipped"
 fi
 
-# an existing OUTPUT is untouched by a failed run
+# an existing OUTPUT is untouched by a failed run, whatever failed
 echo "precious" > "$WORK/keep.tif"
 expect_error "failed run keeps OUTPUT" 1 "band 5 requested" -- -q -b 5 "$DEM" "$WORK/keep.tif"
 [ "$(cat "$WORK/keep.tif")" = precious ] && ok "existing OUTPUT untouched" || bad "existing OUTPUT changed"
+expect_error "truncated input keeps OUTPUT" 1 "half.tif: (read error|cannot read)" -- -q "$WORK/half.tif" "$WORK/keep.tif"
+expect_error "corrupt input keeps OUTPUT" 1 "random.tif: cannot read" -- -q "$WORK/random.tif" "$WORK/keep.tif"
+[ "$(cat "$WORK/keep.tif")" = precious ] && ok "existing OUTPUT untouched by truncated and corrupt inputs" \
+	|| bad "existing OUTPUT changed by a bad input"
+if mount -t tmpfs -o size=200k tmpfs "$WORK/small" 2> /dev/null; then
+	echo "precious" > "$WORK/small/keep.tif"
+	expect_error "full disk keeps OUTPUT" 1 "small/keep.tif: .*(write|No space|cannot)" -- -q -ot Float32 "$DEM" "$WORK/small/keep.tif"
+	[ "$(cat "$WORK/small/keep.tif")" = precious ] && [ "$(ls -A "$WORK/small")" = keep.tif ] &&
+		ok "full disk: existing OUTPUT untouched, nothing else left" || { bad "full disk: OUTPUT changed or files left"; ls -la "$WORK/small"; }
+	umount "$WORK/small"
+fi
 
 # interrupted: no temporary file left beside OUTPUT
 "$TOOLS/../samples/make-sample" fractal "$WORK/big.tif" 3000
@@ -112,8 +149,40 @@ for spec in "-az||" "-alt||91" "-a||-1" "-n||17" "--sigma||0" "-p||-11" \
 		expect_error "$opt '$v'" 2 "$re" -- $with $opt "$v" "$DEM" "$O"
 	done
 done
+# numbers too large, too small to represent, hexadecimal; sizes too large
+expect_error "-a huge" 2 "-a: 1e10 is out of range" -- -a 1e10 "$DEM" "$O"
+expect_error "--contrast huge" 2 "--contrast: 1e40 is out of range" -- --contrast 1e40 "$DEM" "$O"
+expect_error "-z underflow" 2 "-z: 1e-320 is out of range \(a value other than 0 must be at least" -- -z 1e-320 "$DEM" "$O"
+expect_error "--sigma underflow" 2 "--sigma: 1e-308 is out of range" -- --sigma 1e-308 "$DEM" "$O"
+expect_error "hexadecimal" 2 "-az: '0x10' is not a number" -- -az 0x10 "$DEM" "$O"
+expect_error "--mem-limit huge" 2 "--mem-limit: 1e300T is too large" -- --mem-limit 1e300T "$DEM" "$O"
+# options of several values: text, NaN, inf and empty in any place
+# multi NAME REGEX OPT V VALUES...: OPT with VALUES, X replaced by V
+multi() {
+	local name=$1 re=$2 opt=$3 v=$4; shift 4
+	local n=$# a
+	for a in "$@"; do
+		if [ "$a" = X ]; then set -- "$@" "$v"; else set -- "$@" "$a"; fi
+	done
+	shift $n
+	expect_error "$name" 2 "$re" -- "$opt" "$@" "$DEM" "$O"
+}
+for spec in "-srcwin|0 0 X 10" "-srcwin|X 0 10 10" "-projwin|X 0 1 2" "-projwin|0 0 1 X" \
+            "-outsize|X 10" "-outsize|10 X" "-tr|X 10" "-tr|10 X"; do
+	opt=${spec%%|*}; vals=${spec#*|}
+	for v in north nan inf ""; do
+		case $v in
+		north|"") re="^exshade: $opt: '$v' is not a number" ;;
+		nan|inf) re="^exshade: $opt: '$v' is not a finite number" ;;
+		esac
+		# shellcheck disable=SC2086
+		multi "$opt with '$v' ($vals)" "$re" "$opt" "$v" $vals
+	done
+done
 for v in "" 1 "a,2" "1,b" "1,nan" "inf,2"; do
 	expect_error "--focus '$v'" 2 "^exshade: --focus: " -- --focus "$v" "$DEM" "$O"
 done
 no_leftovers "$O" && ok "no output after usage errors" || bad "output left behind"
+[ "$(inputs_sum)" = "$inputs_before" ] && [ "$(md5sum < "$DEM")" = "$dem_before" ] && ok "every input of a failed run unchanged ($(inputs_sum | wc -l) files)" \
+	|| bad "an input changed: $(inputs_sum)"
 finish

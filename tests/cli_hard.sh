@@ -88,8 +88,11 @@ all_equal "flat, -alt 90 (detail terms 0)" "$WORK/o.tif" "$c90" 1e-6
 # neighbours must stay close (continuity), nothing NaN
 grid dome 64 64 EPSG:32633 10 "2000 - ((c - 31.5)^2 + (r - 31.5)^2) * 0.8"
 run "dome, -alt 90" -alt 90 -n 5 "$WORK/dome.tif"
-values "$WORK/o.tif" | awk 'NR > 1 { d = $1 - p; if (d < 0) d = -d; if (d > m) m = d } { p = $1 } END { exit !(m < 0.2) }' &&
-	ok "dome, -alt 90: continuous (largest step between neighbours < 0.2)" ||
+# (away from the raster's edges, whose extrapolated slopes step anyway)
+values "$WORK/o.tif" | awk '{ i = NR - 1; r = int(i / 64); c = i % 64 }
+	r >= 8 && r < 56 && c > 8 && c < 56 { d = $1 - p; if (d < 0) d = -d; if (d > m) m = d }
+	{ p = $1 } END { print "    largest step " m; exit !(m < 0.02) }' > "$WORK/step" &&
+	ok "dome, -alt 90: continuous ($(tr -d '\n ' < "$WORK/step" | sed 's/largeststep/largest step between neighbours /') < 0.02, 5 Byte levels)" ||
 	bad "dome, -alt 90: a jump between neighbours"
 
 # --- a plane whose normal points exactly at the light (az 315, alt 45):
@@ -106,15 +109,20 @@ values "$WORK/o.tif" | sort | uniq -c | sort -rn | head -1 | awk -v v="$cf" '{ d
 # --- cliffs, spikes, extreme heights
 grid cliff 50 40 EPSG:32633 10 "(c < 25) ? 0 : 1000"
 run "1000 m vertical step" -n 5 "$WORK/cliff.tif"
+grep -q 'slopes up to' "$WORK/err" && bad "1000 m step: warned of a spike" || ok "1000 m step (slope 25): no spike warning"
 grid spike 50 40 EPSG:32633 10 "(c == 25 && r == 20) ? 1e6 : 10"
 run "one pixel at 1e6 m" -n 5 "$WORK/spike.tif"
+grep -q "^exshade: warning: .*spike.tif: slopes up to 2.5e+04 (a spike, or a nodata value not declared" "$WORK/err" &&
+	ok "1e6 m spike: warned that the fast smoothing differs near it ($(cat "$WORK/err"))" || bad "spike: no warning: $(cat "$WORK/err")"
 grid huge 30 30 EPSG:32633 10 "(c + r) % 2 ? 3e38 : -3e38"
 run "heights near the float limits" -n 3 "$WORK/huge.tif"
 grid sentinel 40 30 EPSG:32633 30 "(c > 10 && c < 20) ? -32768 : 200 + c"
 gdal_translate -q -ot Int16 "$WORK/sentinel.tif" "$WORK/int16.tif"
 run "Int16 with undeclared -32768 sentinels" -n 4 "$WORK/int16.tif"
+grep -q 'slopes up to.*nodata value not declared' "$WORK/err" && ok "undeclared sentinels: warned" || bad "sentinels: no warning"
 gdal_translate -q -a_nodata -32768 "$WORK/int16.tif" "$WORK/int16nd.tif"
 run "Int16 with -32768 declared nodata" -n 4 "$WORK/int16nd.tif"
+[ -s "$WORK/err" ] && bad "declared sentinels: a message: $(cat "$WORK/err")" || ok "declared sentinels: no warning"
 values "$WORK/o.tif" | awk '$1 == "nodata" { n++ } END { exit !(n == 9 * 30) }' &&
 	ok "Int16 -32768 nodata: exactly the 270 sentinel cells are nodata" || bad "Int16 nodata count"
 
@@ -169,7 +177,21 @@ grid bumps 80 60 EPSG:32633 10 "300 * sin(c / 7) * cos(r / 5) + 2 * c"
 run "-a 0" -a 0 -n 5 "$WORK/bumps.tif"
 "$EXSHADE" -q -ot Float32 -a 0 -n 5 -p 0 --contrast 1 "$WORK/flat.tif" "$WORK/a0flat.tif"
 all_equal "-a 0 on flat ground" "$WORK/a0flat.tif" "$(awk -v s=$sin45 'BEGIN { printf "%.7f", 0.5 + 0.5 * s / 6 }')" 1e-6
+# -a 0: every detail term is 0 (the layers say so), not only on flat ground
+"$EXSHADE" -q -ot Float32 -a 0 -n 5 --layers "$WORK/bumps.tif" "$WORK/a0.tif"
+for k in 3 4 5 6 7; do
+	gdal_translate -q -b $k "$WORK/a0.tif" "$WORK/a0-$k.tif"
+	all_equal "-a 0 on bumps: detail layer $((k - 3)) exactly 0" "$WORK/a0-$k.tif" 0 0
+done
 run "-a 1e6" -a 1e6 -n 5 "$WORK/bumps.tif"
+run "-a 1e9 (the largest)" -a 1e9 -n 5 "$WORK/bumps.tif"
+run "--contrast 1e9 (the largest)" --contrast 1e9 -n 5 "$WORK/bumps.tif"
+# heights times -z far beyond any slope: every method stays finite
+for m in exaggerated lambert cosine toon multidirectional combined igor curvature; do
+	for z in 1e200 1e300; do
+		run "-m $m -z $z" -m $m -z $z -n 5 "$WORK/bumps.tif"
+	done
+done
 run "-n 1" -n 1 "$WORK/bumps.tif"
 run "-n 13 on 80 x 60" -n 13 "$WORK/bumps.tif"
 run "-n 16" -n 16 "$WORK/bumps.tif"
@@ -193,16 +215,37 @@ for dem in bumps cliff checker dome; do
 			"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
 	done
 done
+# and on the small, polar and extreme-parameter cases.  Not on bumps under
+# a zenith light: where n_{i+1} points at the light the eps guard turns a
+# normal's error into a / eps = 3e4 times as much c_i, and recursive's
+# 1e-4 kernel error gives 6 levels on 2 of 4800 cells there (pyramid's
+# stays within the bounds).
+for spec in "tiny1x9|-n 13" "tiny9x1|-n 13" "tiny2x2|-n 13" "tiny3x3|-n 13" "onecell|-n 3" "checker|-n 13" \
+            "pole|-n 5" "spole|-n 5" "bumps|-a 1e6 -n 5" "bumps|-p -3 -n 13" "bumps|-p 3 -n 13" \
+            "bumps|--sigma 200 -n 4" "dome|-alt 90 -n 9"; do
+	dem=${spec%%|*}; opts=${spec#*|}
+	# shellcheck disable=SC2086
+	"$EXSHADE" -q --smooth exact $opts "$WORK/$dem.tif" "$WORK/ex.tif"
+	for sm in pyramid recursive; do
+		# shellcheck disable=SC2086
+		"$EXSHADE" -q --smooth $sm $opts "$WORK/$dem.tif" "$WORK/sm.tif"
+		check "$dem $opts: --smooth $sm within 3 levels of exact, 99.9 % within 1" \
+			"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
+	done
+done
 # recursive filters at sigma = 128, 181 and 256 against exact (and the
 # fold beyond the raster); on 800 x 800 these are still recursive (a
 # recursion longer than twice the raster falls back to exact)
 "$TOOLS/../samples/make-sample" fractal "$WORK/f.tif" 800
-for s in "128 -n 2" "256 -n 1"; do
-	"$EXSHADE" -q --smooth exact --sigma $s "$WORK/f.tif" "$WORK/ex.tif"
-	"$EXSHADE" -q --smooth recursive --sigma $s "$WORK/f.tif" "$WORK/sm.tif"
-	"$EXSHADE" --explain --smooth recursive --sigma $s "$WORK/f.tif" | grep -Eq '^ +[0-9]+  exact' &&
+# and beyond 256 on 1200 x 1200, still recursive
+"$TOOLS/../samples/make-sample" fractal "$WORK/f1200.tif" 1200
+for s in "128 -n 2|f" "256 -n 1|f" "300 -n 1|f1200" "380 -n 1|f1200"; do
+	dem=$WORK/${s#*|}.tif; s=${s%|*}
+	"$EXSHADE" -q --smooth exact --sigma $s "$dem" "$WORK/ex.tif"
+	"$EXSHADE" -q --smooth recursive --sigma $s "$dem" "$WORK/sm.tif"
+	"$EXSHADE" --explain --smooth recursive --sigma $s "$dem" | grep -Eq '^ +[0-9]+  exact' &&
 		bad "recursive --sigma $s: planned as exact" ||
-	check "recursive at --sigma $s within the bounds of exact" \
+	check "recursive at --sigma $s within the bounds of exact ($(basename "$dem"))" \
 		"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
 done
 run "recursive at sigma 1e4, beyond the raster" --smooth recursive --sigma 1e4 -n 2 "$WORK/f.tif"
