@@ -84,7 +84,7 @@ void gauss_free(struct gauss *g)
 /* The inner loops, compiled for AVX2 as well as the baseline and chosen
  * at load time: they are most of the cost of the exact blur. */
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define HOT __attribute__((target_clones("avx2", "default")))
+#define HOT __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define HOT
 #endif

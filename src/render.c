@@ -76,6 +76,8 @@ static void copy_heights(const struct region *r, int cx, int cy, int cw,
  * (and the mean curvature per cell, for a method that uses it). */
 struct slopes {
 	float *rows;
+	float *up, *mid, *down;    /* the three padded rows of ROWS */
+	int last;                  /* the region row they are for, or -2 */
 	double *zx, *zy, *hl;
 };
 
@@ -83,6 +85,10 @@ static int slopes_open(struct slopes *s, int w)
 {
 	size_t pw = (size_t)w + 2;
 	s->rows = malloc(sizeof(float) * pw * 3);
+	s->up = s->rows;
+	s->mid = s->rows + pw;
+	s->down = s->rows + 2 * pw;
+	s->last = -2;
 	s->zx = malloc(sizeof(double) * pw);
 	s->zy = malloc(sizeof(double) * pw);
 	s->hl = malloc(sizeof(double) * pw);
@@ -165,17 +171,15 @@ static void padded_row(const struct region *r, int y, float *out)
 	                   g->raster_w == 1);
 }
 
-/* Horn's slopes of region row Y into s->zx, s->zy (NaN at nodata). */
-static void slopes_row(const struct region *r, struct slopes *s, int y)
+/* The padded rows above, at and below region row Y.  The row above:
+ * real, extrapolated from the raster's rows 0 and 1, or (a single row)
+ * the row itself; the same below. */
+static void fill_rows(const struct region *r, int y, float *up, float *mid,
+                      float *down, size_t pw)
 {
 	const struct grid *g = &r->g;
-	const struct render_job *j = r->job;
-	size_t pw = (size_t)g->w + 2;
-	float *up = s->rows, *mid = up + pw, *down = mid + pw;
 	int Y = g->y0 + y, H = g->raster_h;
 	padded_row(r, y, mid);
-	/* The row above: real, extrapolated from the raster's rows 0 and 1,
-	 * or (a single row) the row itself; the same below. */
 	if (Y > 0) {
 		padded_row(r, y - 1, up);
 	} else if (H > 1) {
@@ -192,6 +196,29 @@ static void slopes_row(const struct region *r, struct slopes *s, int y)
 	} else {
 		memcpy(down, mid, sizeof(float) * pw);
 	}
+}
+
+/* Horn's slopes of region row Y into s->zx, s->zy (NaN at nodata); rows
+ * taken in order reuse the padded rows of the one before. */
+static void slopes_row(const struct region *r, struct slopes *s, int y)
+{
+	const struct grid *g = &r->g;
+	const struct render_job *j = r->job;
+	int Y = g->y0 + y, H = g->raster_h;
+	size_t pw = (size_t)g->w + 2;
+	if (s->last == y - 1 && Y < H - 1) {
+		/* The row after the last: its rows move up one, and only the row
+		 * below is new (real, since Y < H - 1). */
+		float *t = s->up;
+		s->up = s->mid;
+		s->mid = s->down;
+		s->down = t;
+		padded_row(r, y + 1, s->down);
+	} else {
+		fill_rows(r, y, s->up, s->mid, s->down, pw);
+	}
+	s->last = y;
+	float *up = s->up, *mid = s->mid, *down = s->down;
 	normals_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
 	            g->x0 + g->w == g->raster_w, j->zfactor / (8.0 * j->dx[Y]),
 	            j->zfactor / (8.0 * j->dy[Y]), s->zx, s->zy);
@@ -287,8 +314,9 @@ static int base_field(struct region *r, struct field *base)
 			bool count = r->job->dx[Y] >= 0.01 * r->job->dy[Y];
 			for (int x = 0; x < w; x++) {
 				int ok = !isnan(s.zx[x]);
-				if (ok && count)
-					steepest = fmax(steepest, fmax(fabs(s.zx[x]), fabs(s.zy[x])));
+				double ax = fabs(s.zx[x]), ay = fabs(s.zy[x]);
+				if (ok && count && (ax > steepest || ay > steepest))
+					steepest = ax > ay ? ax : ay;
 				base->p[off + x] = ok ? slope_float(-s.zx[x]) : 0.0f;
 				base->q[off + x] = ok ? slope_float(-s.zy[x]) : 0.0f;
 				if (base->w)

@@ -17,7 +17,7 @@
  * A zero weight (nodata) gives a zero vector, never a division by 0.
  * Branch-free, so that it vectorises (checked with -fopt-info-vec). */
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define HOT __attribute__((target_clones("avx2", "default")))
+#define HOT __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define HOT
 #endif
