@@ -9,6 +9,7 @@
  * exactly as in a render of the whole raster.  Cores are gathered into a
  * band of whole window rows, which goes to the sink in order. */
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -763,20 +764,21 @@ cleanup:
  * (tests/bench/scale reports them). */
 static double bytes_per_px(const struct render_job *job)
 {
-	/* heights, and the tile's core buffers (at most the region) */
-	double common = 4.0 + (job->block_sink ? 4.0 * planes_of(job).n +
+	/* heights (and the next tile's, read meanwhile), and the tile's core
+	 * buffers (at most the region) */
+	double common = 8.0 + (job->block_sink ? 4.0 * planes_of(job).n +
 	                                         job->tile_bytes : 0.0);
 	if (!job->method->multiscale)
 		return common;
 	/* base and two live scales (2 channels, 3 with holes; two fields in
-	 * all when the base's storage is reused), sum, and the pyramid's
-	 * scratch: level 1 over the region and its margin, its reduce and
-	 * upsample buffers and the coarser levels, about 3.5 planes in all
-	 * (measured, on 2884^2 regions). */
+	 * all when the base's storage is reused), the term row of layers and
+	 * attention, and the pyramid's scratch: level 1 over the region and
+	 * its margin, its reduce buffer, the coarser levels and the kept
+	 * coarse scales, about 5.5 planes in all (measured, peak RSS less
+	 * that of -m lambert, on 4096 x 1796 regions). */
 	double ch = job->holes ? 3 : 2, fields = render_reuses_base(job) ? 2 : 3;
-	struct planes pl = planes_of(job);
-	double sums = pl.lights + (pl.layers >= 0 ? 1 : 0); /* and the term */
-	return common + 4.0 * (fields * ch + sums + 3.5);
+	double term = planes_of(job).layers >= 0 || job->attention ? 1 : 0;
+	return common + 4.0 * (fields * ch + term + 5.5);
 }
 
 static int job_halo(const struct render_job *job)
@@ -817,9 +819,46 @@ void render_plan(const struct render_job *job, struct tiles *t)
 	           job->block_sink ? job->align_h : 0, t);
 }
 
+/* The heights of the next tile's region, read on a thread of their own
+ * while a tile renders: the only reads of the input then, so its GDAL
+ * handle is used by one thread at a time. */
+struct prefetch {
+	struct region r;       /* the next region: its grid, its own heights */
+	pthread_t thread;
+	bool running;
+	int rc;
+};
+
+static void *prefetch_main(void *arg)
+{
+	struct prefetch *p = arg;
+	p->rc = region_read(&p->r);
+	return NULL;
+}
+
+/* Start reading the region at (X0, Y0) into P. */
+static void prefetch_start(struct prefetch *p, int x0, int y0)
+{
+	p->r.g.x0 = x0;
+	p->r.g.y0 = y0;
+	p->running = pthread_create(&p->thread, NULL, prefetch_main, p) == 0;
+}
+
+/* Wait for P; whether it read the region at (X0, Y0) (else, or on a read
+ * error, which has its message on that thread, the caller reads). */
+static bool prefetch_wait(struct prefetch *p, int x0, int y0)
+{
+	if (!p->running)
+		return false;
+	pthread_join(p->thread, NULL);
+	p->running = false;
+	return p->rc == 0 && p->r.g.x0 == x0 && p->r.g.y0 == y0;
+}
+
 int render_run(const struct render_job *job, render_sink sink, void *data,
                GDALProgressFunc progress, void *progress_data)
 {
+	struct prefetch pf = { 0 };
 	struct render_job j = *job;
 	struct tiles t;
 	struct region r = { 0 };
@@ -837,7 +876,8 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	size_t bw = j.block_sink ? (size_t)t.tw : (size_t)ww;
 	size_t bplane = bw * (size_t)t.th;
 	float *band = mem_alloc(sizeof(float) * bplane * planes_of(&j).n);
-	if (!band || region_open(&r, &j, &t, j.holes) < 0)
+	if (!band || region_open(&r, &j, &t, j.holes) < 0 ||
+	    (t.nx * t.ny > 1 && region_open(&pf.r, &j, &t, j.holes) < 0))
 		goto cleanup;
 	struct progress pr = { progress, progress_data, 0, (double)t.nx * t.ny,
 	                       1.0, 0 };
@@ -854,8 +894,19 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 			int cw = cx0 + t.tw <= wx + ww ? t.tw : wx + ww - cx0;
 			r.g.x0 = tiles_region_start(cx0, t.rw, t.halo, j.w);
 			r.g.y0 = tiles_region_start(cy0, t.rh, t.halo, j.h);
-			if (region_read(&r) < 0)
+			if (prefetch_wait(&pf, r.g.x0, r.g.y0)) {
+				float *hz = r.hz;
+				r.hz = pf.r.hz;
+				pf.r.hz = hz;
+			} else if (region_read(&r) < 0) {
 				goto cleanup;
+			}
+			/* The next tile's heights, while this one renders. */
+			int next = tx + 1 < t.nx ? 0 : 1, nx0 = next ? wx : cx0 + t.tw;
+			if (pf.r.hz && (tx + 1 < t.nx || ty + 1 < t.ny))
+				prefetch_start(&pf, tiles_region_start(nx0, t.rw, t.halo, j.w),
+				               tiles_region_start(cy0 + next * t.th, t.rh,
+				                                  t.halo, j.h));
 			float *dst = j.block_sink ? band : band + (cx0 - wx);
 			int c = j.method->multiscale
 			      ? region_multiscale(&r, cx0 - r.g.x0, cy0 - r.g.y0, cw, ch,
@@ -879,7 +930,10 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	if (job->steepest)
 		*job->steepest = r.steepest;
 cleanup:
+	prefetch_wait(&pf, 0, 0);
 	region_close(&r);
+	if (pf.r.hz)
+		region_close(&pf.r);
 	mem_release(band);
 	mem_drain();
 	return rc;

@@ -54,6 +54,12 @@ head -c $((size / 2)) "$DEM" > "$WORK/half.tif"
 inputs_before=$(inputs_sum)
 expect_error "TIFF cut in half" 1 "half.tif: (read error|cannot read)" -- -q "$WORK/half.tif" "$O"
 no_leftovers "$O" && ok "TIFF cut in half: no output left" || bad "TIFF cut in half left output"
+# the same in a render of many tiles, whose next tile is read on a thread
+# of its own: the error is still the read's, and nothing is left
+"$TOOLS/../samples/make-sample" fractal "$WORK/f1500.tif" 1500
+head -c $(( $(stat -c %s "$WORK/f1500.tif") * 2 / 3 )) "$WORK/f1500.tif" > "$WORK/cut.tif"
+expect_error "TIFF cut at 2/3, many tiles" 1 "cut.tif: read error at rows" -- -q --mem-limit 16M "$WORK/cut.tif" "$O"
+no_leftovers "$O" && ok "TIFF cut at 2/3, many tiles: no output left" || bad "cut TIFF, tiles: output left"
 expect_error "output is a device" 1 "/dev/full: exists and is not a regular file" -- -q "$DEM" /dev/full
 [ -c /dev/full ] && ok "/dev/full still a device" || bad "/dev/full was replaced"
 expect_error "output is a folder" 1 "dir: exists and is not a regular file" -- -q "$DEM" "$WORK/dir"
