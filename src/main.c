@@ -155,6 +155,24 @@ static int row_down(void *data, int y, const float *c, size_t plane)
 	                    s->out);
 }
 
+/* JOB rendered into SINK: tile by tile, or (-outsize, -tr) averaged down
+ * to OW x OH.  0, -1 (error_set()), or 1 when it stopped at a slope past
+ * the job's steep_limit. */
+static int render_to(struct render_job *job, struct sink *sink,
+                     const int win[4], int ow, int oh, int nbands, int *ticks)
+{
+	if (ow == win[2] && oh == win[3])
+		return render_run(job, NULL, sink, msg_progress, ticks);
+	/* averaged down: whole rows, in order, through the overview */
+	struct render_job rows = *job;
+	rows.block_sink = NULL;
+	struct rows_down rd = { sink, overview_new(win[2], win[3], ow, oh, nbands),
+	                        win[2] };
+	int rc = rd.ov ? render_run(&rows, row_down, &rd, msg_progress, ticks) : -1;
+	overview_free(rd.ov);
+	return rc;
+}
+
 static int reader(void *data, int x0, int y0, int w, int h, float *z,
                   size_t stride)
 {
@@ -491,6 +509,13 @@ static int run(const struct options *o)
 		goto fail;
 	double steepest = 0;
 	job.steepest = &steepest;
+	/* Slopes past 100 (89.4 degrees) are no terrain: a spike or an
+	 * undeclared nodata value, near which the fast smoothings' kernel
+	 * tails (about 1e-4 of the peak off the Gaussian's) outweigh the
+	 * terrain around.  The render stops at the first tile that has one
+	 * and is made again with the reference. */
+	if (job.method->multiscale && strcmp(job.smooth->name, "exact") != 0)
+		job.steep_limit = STEEPEST_TERRAIN;
 	struct tiles plan;
 	render_plan(&job, &plan);
 	if (job.mem_limit > 0 && plan.peak > job.mem_limit)
@@ -499,28 +524,27 @@ static int run(const struct options *o)
 		            o->mem_limit / 1048576.0, plan.halo, job.shade.b,
 		            plan.peak / 1048576.0);
 	msg_set_quiet(o->quiet);
-	if (ow != win[2] || oh != win[3]) {
-		/* averaged down: whole rows, in order, through the overview */
-		job.block_sink = NULL;
-		struct rows_down rd = { &sink, overview_new(win[2], win[3], ow, oh,
-		                                            nbands), win[2] };
-		int rc = rd.ov ? render_run(&job, row_down, &rd, msg_progress, &ticks)
-		               : -1;
-		overview_free(rd.ov);
-		if (rc < 0)
-			goto fail;
-	} else if (render_run(&job, NULL, &sink, msg_progress, &ticks) < 0)
-		goto fail;
-	/* Slopes past 100 (89.4 degrees) are no terrain: a spike or an
-	 * undeclared nodata value, near which the fast smoothings' kernel
-	 * tails (about 1e-4 of the peak off the Gaussian's) outweigh the
-	 * terrain around. */
-	if (job.method->multiscale && strcmp(job.smooth->name, "exact") != 0 &&
-	    steepest > STEEPEST_TERRAIN)
+	int rendered;
+	while ((rendered = render_to(&job, &sink, win, ow, oh, nbands, &ticks)) ==
+	       1) {
+		if (ticks >= 0 && ticks < 40)
+			fputc('\n', stderr);
+		ticks = -1;
 		msg_warning("%s: slopes up to %.3g (a spike, or a nodata value not "
-		            "declared as such?): near them --smooth %s can differ "
-		            "from --smooth exact by several levels", o->input,
-		            steepest, job.smooth->name);
+		            "declared as such?), near which --smooth %s would "
+		            "differ from the reference by several levels: rendering "
+		            "with --smooth exact", o->input, steepest,
+		            job.smooth->name);
+		output_abort(out);
+		if (!(out = output_open(&spec)))
+			goto fail;
+		sink.out = out;
+		remove_temp_on_signal(output_temp_path(out), output_stage_path(out));
+		job.smooth = smooth_find("exact");
+		job.steep_limit = 0;
+	}
+	if (rendered < 0)
+		goto fail;
 	struct output *o2 = out;
 	out = NULL;
 	int rc = output_commit(o2);

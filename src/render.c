@@ -915,6 +915,12 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 			                      dst, bw, bplane, &pr);
 			if (c < 0)
 				goto cleanup;
+			if (j.steep_limit > 0 && r.steepest > j.steep_limit) {
+				rc = 1;
+				if (job->steepest)
+					*job->steepest = r.steepest;
+				goto cleanup;
+			}
 			if (j.block_sink && j.block_sink(data, cx0 - wx, cy0 - wy, cw, ch,
 			                                 band, bw, bplane) < 0)
 				goto cleanup;

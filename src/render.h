@@ -75,6 +75,9 @@ struct render_job {
 	 * multiscale methods smoothed (a measure of spikes and undeclared
 	 * nodata values). */
 	double *steepest;
+	/* When above 0: a tile with a slope steeper than this ends the render
+	 * (render_run() gives 1). */
+	double steep_limit;
 	render_block_sink block_sink;
 	double band_bytes, tile_bytes;
 	int align_w, align_h;
@@ -102,6 +105,7 @@ int render_planes(const struct render_job *job);
 /* The tiling a job will use (for --explain and the tests). */
 void render_plan(const struct render_job *job, struct tiles *t);
 
+/* 0, -1 (with error_set()), or 1: stopped at a slope past steep_limit. */
 int render_run(const struct render_job *job, render_sink sink, void *data,
                GDALProgressFunc progress, void *progress_data);
 

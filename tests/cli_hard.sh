@@ -203,10 +203,25 @@ run "-z 1e6" -z 1e6 "$WORK/bumps.tif"
 run "-alt 0" -alt 0 "$WORK/bumps.tif"
 
 # --- the fast smoothings agree with exact on these cases (bounds of the
-# fast-smoothing issue: 99.9 % within 1 level, none beyond 3).  Not on the
-# 1e6 m spike: there one cell's slope outweighs its whole neighbourhood by
-# 10^4, so the smoothed normals far away depend on the kernels' tails,
-# where any approximation differs from the truncated Gaussian.
+# fast-smoothing issue: 99.9 % within 1 level, none beyond 3).  Where one
+# cell's slope outweighs its neighbourhood's by 10^3 or more (the spike,
+# the float limits, undeclared sentinels) the smoothed normals around it
+# depend on the kernels' tails, where any approximation differs from the
+# truncated Gaussian: there exshade renders with exact itself, and says so.
+for spec in "spike|-n 5" "huge|-n 3" "int16|-n 4"; do
+	dem=${spec%%|*}; opts=${spec#*|}
+	# shellcheck disable=SC2086
+	"$EXSHADE" -q -ot Float32 --smooth exact $opts "$WORK/$dem.tif" "$WORK/ex.tif" 2> "$WORK/err"
+	[ -s "$WORK/err" ] && bad "$dem: --smooth exact warned: $(cat "$WORK/err")"
+	for sm in pyramid recursive; do
+		# shellcheck disable=SC2086
+		"$EXSHADE" -q -ot Float32 --smooth $sm $opts "$WORK/$dem.tif" "$WORK/sm.tif" 2> "$WORK/err"
+		grep -q "rendering with --smooth exact" "$WORK/err" &&
+			check "$dem $opts: --smooth $sm falls back to exact, bit for bit" \
+				"$TOOLS/rastercmp" -g -m -e 0 "$WORK/ex.tif" "$WORK/sm.tif" ||
+			bad "$dem: --smooth $sm did not fall back: $(cat "$WORK/err")"
+	done
+done
 for dem in bumps cliff checker dome; do
 	"$EXSHADE" -q --smooth exact -n 6 "$WORK/$dem.tif" "$WORK/ex.tif"
 	for sm in pyramid recursive; do
@@ -215,6 +230,28 @@ for dem in bumps cliff checker dome; do
 			"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
 	done
 done
+# the same when the spike is in the last of many tiles, to COG (a stage)
+# and averaged down (-outsize): the output restarts cleanly
+if [ -n "$PYTHON" ]; then
+	"$TOOLS/../samples/make-sample" fractal "$WORK/fs.tif" 700
+	"$PYTHON" -c "
+from osgeo import gdal
+ds = gdal.Open('$WORK/fs.tif', gdal.GA_Update)
+b = ds.GetRasterBand(1); a = b.ReadAsArray(); a[690, 695] = 1e6; b.WriteArray(a)" &&
+	"$EXSHADE" -q -n 9 --smooth exact "$WORK/fs.tif" "$WORK/fs-ex.tif" &&
+	"$EXSHADE" -q -n 9 --smooth exact -outsize 100 100 "$WORK/fs.tif" "$WORK/fs-exs.tif"
+	mkdir -p "$WORK/fsout"
+	"$EXSHADE" -q -n 9 --mem-limit 16M -of COG "$WORK/fs.tif" "$WORK/fsout/cog.tif" 2> "$WORK/err" &&
+		grep -q "rendering with --smooth exact" "$WORK/err" &&
+		check "spike in the last of many tiles, COG: falls back to exact, bit for bit" \
+			"$TOOLS/rastercmp" -g -m -e 0 "$WORK/fs-ex.tif" "$WORK/fsout/cog.tif" ||
+		bad "spike in the last tile: $(cat "$WORK/err")"
+	"$EXSHADE" -q -n 9 --mem-limit 16M -outsize 100 100 "$WORK/fs.tif" "$WORK/fsout/small.tif" 2> "$WORK/err" &&
+		check "spike, -outsize: falls back to exact, bit for bit" \
+			"$TOOLS/rastercmp" -g -m -e 0 "$WORK/fs-exs.tif" "$WORK/fsout/small.tif"
+	[ "$(ls -a "$WORK/fsout" | grep -c exshade)" -eq 0 ] && ok "fallback: no stage or temporary left" ||
+		bad "fallback left: $(ls -a "$WORK/fsout")"
+fi
 # and on the small, polar and extreme-parameter cases.  Not on bumps under
 # a zenith light: where n_{i+1} points at the light the eps guard turns a
 # normal's error into a / eps = 3e4 times as much c_i, and recursive's
