@@ -161,8 +161,9 @@ static char **creation_options(const struct output *o)
 {
 	char **opts = CSLDuplicate(o->spec.options);
 	const char *drv = GDALGetDriverShortName(o->driver);
-	if (EQUAL(drv, "GTiff") && !CSLFetchNameValue(opts, "TILED") &&
-	    !CSLFetchNameValue(opts, "BLOCKYSIZE"))
+	int bw, bh;
+	output_layout(o->spec.format, o->spec.options, o->to_stdout, &bw, &bh);
+	if (EQUAL(drv, "GTiff") && bw > 0 && !CSLFetchNameValue(opts, "TILED"))
 		opts = CSLSetNameValue(opts, "TILED", "YES");
 	return colour_options(o, drv, opts);
 }
