@@ -112,8 +112,8 @@ run "1000 m vertical step" -n 5 "$WORK/cliff.tif"
 grep -q 'slopes up to' "$WORK/err" && bad "1000 m step: warned of a spike" || ok "1000 m step (slope 25): no spike warning"
 grid spike 50 40 EPSG:32633 10 "(c == 25 && r == 20) ? 1e6 : 10"
 run "one pixel at 1e6 m" -n 5 "$WORK/spike.tif"
-grep -q "^exshade: warning: .*spike.tif: slopes up to 2.5e+04 (a spike, or a nodata value not declared" "$WORK/err" &&
-	ok "1e6 m spike: warned that the fast smoothing differs near it ($(cat "$WORK/err"))" || bad "spike: no warning: $(cat "$WORK/err")"
+grep -q "^exshade: warning: .*spike.tif: slopes up to 2.5e+04 (a spike, or a nodata value not declared.*rendering with --smooth exact" "$WORK/err" &&
+	ok "1e6 m spike: warned, and rendered with exact ($(cat "$WORK/err"))" || bad "spike: no warning: $(cat "$WORK/err")"
 grid huge 30 30 EPSG:32633 10 "(c + r) % 2 ? 3e38 : -3e38"
 run "heights near the float limits" -n 3 "$WORK/huge.tif"
 grid sentinel 40 30 EPSG:32633 30 "(c > 10 && c < 20) ? -32768 : 200 + c"

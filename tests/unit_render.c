@@ -809,6 +809,37 @@ static void case_planes(void)
 	free(dy);
 }
 
+/* JOB rendered with its smoothing and again with OTHER: the number of
+ * planes' floats that differ (NaN equal to NaN), and into *NAN (when not
+ * NULL) the NaN floats of the first render.  -1 when a render fails. */
+static long renders_differ(struct render_job *job,
+                           const struct smooth_method *other, size_t *nan)
+{
+	int np = render_planes(job);
+	size_t n = (size_t)job->w * job->h * np;
+	struct collect_planes a = { malloc(sizeof(float) * n), job->w, job->h, np,
+	                            0 },
+	                      k = { malloc(sizeof(float) * n), job->w, job->h, np,
+	                            0 };
+	long diff = -1;
+	const struct smooth_method *first = job->smooth;
+	if (a.c && k.c && render_run(job, collect_all, &a, NULL, NULL) == 0) {
+		job->smooth = other;
+		if (render_run(job, collect_all, &k, NULL, NULL) == 0) {
+			diff = 0;
+			for (size_t i = 0; i < n; i++) {
+				diff += !((isnan(a.c[i]) && isnan(k.c[i])) || a.c[i] == k.c[i]);
+				if (nan)
+					*nan += isnan(a.c[i]);
+			}
+		}
+	}
+	job->smooth = first;
+	free(a.c);
+	free(k.c);
+	return diff;
+}
+
 /* The finest field's storage reused for n_2, n_3 .. (the pyramid) gives
  * the very floats of a render that keeps it: with and without holes, two
  * lights and the layers, in one tile and in many. */
@@ -845,24 +876,13 @@ static void case_reuse(void)
 		CHECK(t % 2 == 0 || plan.nx * plan.ny > 1, "%d x %d tiles", plan.nx,
 		      plan.ny);
 		CHECK(render_reuses_base(&job), "the pyramid reuses the base");
-		int np = render_planes(&job);
-		size_t n = (size_t)W * H * np;
-		struct collect_planes a = { malloc(sizeof(float) * n), W, H, np, 0 },
-		                      k = { malloc(sizeof(float) * n), W, H, np, 0 };
-		CHECK_INT(render_run(&job, collect_all, &a, NULL, NULL), 0);
 		job.smooth = &keep;
 		CHECK(!render_reuses_base(&job), "without frees_base, no reuse");
-		CHECK_INT(render_run(&job, collect_all, &k, NULL, NULL), 0);
-		size_t diff = 0;
-		for (size_t i = 0; i < n; i++)
-			diff += !((isnan(a.c[i]) && isnan(k.c[i])) || a.c[i] == k.c[i]);
-		CHECK_INT(diff, 0);
-		/* a scale skipped (no weight on bands 3 and 4) keeps the base */
 		job.smooth = &smooth_pyramid;
+		CHECK_INT(renders_differ(&job, &keep, NULL), 0);
+		/* a scale skipped (no weight on bands 3 and 4) keeps the base */
 		job.shade.k[3] = job.shade.k[4] = 0;
 		CHECK(!render_reuses_base(&job), "a skipped scale: no reuse");
-		free(a.c);
-		free(k.c);
 		CASE_END("pyramid reusing the finest field = keeping it, bit for bit "
 		         "(%s, %s)", t >= 2 ? "holes" : "no holes",
 		         t % 2 ? "tiles" : "one tile");
@@ -907,23 +927,15 @@ static void case_coarse(void)
 		if (t & 4 && !(t & 2))
 			job.attention = &att;
 		job.mem_limit = t & 1 ? 256.0 * 1024 : 0;      /* tiles, or one */
-		int np = render_planes(&job);
-		size_t n = (size_t)W * H * np;
-		struct collect_planes a = { malloc(sizeof(float) * n), W, H, np, 0 },
-		                      k = { malloc(sizeof(float) * n), W, H, np, 0 };
-		CHECK_INT(render_run(&job, collect_all, &a, NULL, NULL), 0);
 		job.smooth = &whole;
 		CHECK_INT(render_first_coarse(&job), o.b + 1);
-		CHECK_INT(render_run(&job, collect_all, &k, NULL, NULL), 0);
-		size_t diff = 0, nan = 0;
-		for (size_t i = 0; i < n; i++) {
-			diff += !((isnan(a.c[i]) && isnan(k.c[i])) || a.c[i] == k.c[i]);
-			nan += isnan(a.c[i]);
-		}
-		CHECK_INT(diff, 0);
+		job.smooth = &smooth_pyramid;
+		size_t nan = 0;
+		CHECK_INT(renders_differ(&job, &whole, &nan), 0);
 		CHECK(t < 4 || nan > 0, "the hole is nodata");
-		free(a.c);
-		free(k.c);
+		/* the comparison sees a difference where there is one */
+		CHECK(t > 0 || renders_differ(&job, &smooth_exact, NULL) > 0,
+		      "pyramid and exact differ somewhere");
 		CASE_END("coarse scales by rows = whole fields, bit for bit (%s%s%s, "
 		         "%s)", t >= 4 ? "holes" : "no holes",
 		         t & 2 ? ", layers" : "", job.attention ? ", attention" : "",
