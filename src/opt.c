@@ -71,7 +71,7 @@ static const struct opt_entry table[] = {
 	  "sum of the band weights, 0..1e9 (default 1)", { "contrast" },
 	  O_CONTRAST },
 	{ NULL, "--smooth", "NAME",
-	  "how the smoothed normals are computed: pyramid (default), exact or recursive",
+	  "how the smoothed normals are computed: pyramid (default) or exact",
 	  { "smooth" }, O_SMOOTH },
 	{ NULL, "--principal", "S",
 	  "nudge each band's light toward the principal direction, strength "
@@ -315,8 +315,8 @@ static int take(int id, const char *arg, struct options *o)
 		return 0;
 	case O_SMOOTH:
 		if (!smooth_find(arg)) {
-			error_set("--smooth: unknown smoothing '%s' (pyramid, exact, "
-			          "recursive)", arg);
+			error_set("--smooth: unknown smoothing '%s' (pyramid, exact)",
+			          arg);
 			return -1;
 		}
 		o->smooth = arg;

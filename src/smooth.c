@@ -8,7 +8,7 @@
 #include "smooth.h"
 
 const struct smooth_method *const smooth_methods[] = {
-	&smooth_pyramid, &smooth_exact, &smooth_recursive, NULL,
+	&smooth_pyramid, &smooth_exact, NULL,
 };
 
 int grid_index(int i, int x0, int n, int nr)

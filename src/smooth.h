@@ -83,8 +83,7 @@ struct smooth_method {
 	int (*halo)(const double *sigma, int b, int rw, int rh);
 };
 
-extern const struct smooth_method smooth_exact, smooth_pyramid,
-	smooth_recursive;
+extern const struct smooth_method smooth_exact, smooth_pyramid;
 extern const struct smooth_method *const smooth_methods[];
 
 const struct smooth_method *smooth_find(const char *name);

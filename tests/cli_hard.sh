@@ -68,7 +68,7 @@ sin45=0.70710678118654752
 grid flat 40 30 EPSG:32633 10 "100"
 grid flat8000 40 30 EPSG:32633 10 "8000"
 c=$(awk -v k="$(kb 4)" -v s=$sin45 'BEGIN { printf "%.7f", 0.5 + 0.5 * k * s }')
-for sm in pyramid exact recursive; do
+for sm in pyramid exact; do
 	run "flat, --smooth $sm" -n 4 --smooth $sm "$WORK/flat.tif"
 	all_equal "flat, --smooth $sm (hand value 1/2 + 1/2 k_b sin 45)" "$WORK/o.tif" "$c" 1e-6
 	run "flat at 8000 m, --smooth $sm" -n 4 --smooth $sm "$WORK/flat8000.tif"
@@ -152,7 +152,7 @@ values "$WORK/o.tif" | awk '$1 == "nodata" { n++ } END { exit !(n == 60) }' &&
 for s in "1 1" "1 9" "9 1" "2 2" "3 3"; do
 	set -- $s
 	grid "tiny$1x$2" $1 $2 EPSG:32633 10 "10 * c + 3 * r"
-	for sm in pyramid exact recursive; do
+	for sm in pyramid exact; do
 		run "$1 x $2 raster, -n 13, --smooth $sm" -n 13 --smooth $sm "$WORK/tiny$1x$2.tif"
 	done
 	run "$1 x $2 raster, lambert" -m lambert "$WORK/tiny$1x$2.tif"
@@ -213,7 +213,7 @@ for spec in "spike|-n 5" "huge|-n 3" "int16|-n 4"; do
 	# shellcheck disable=SC2086
 	"$EXSHADE" -q -ot Float32 --smooth exact $opts "$WORK/$dem.tif" "$WORK/ex.tif" 2> "$WORK/err"
 	[ -s "$WORK/err" ] && bad "$dem: --smooth exact warned: $(cat "$WORK/err")"
-	for sm in pyramid recursive; do
+	for sm in pyramid; do
 		# shellcheck disable=SC2086
 		"$EXSHADE" -q -ot Float32 --smooth $sm $opts "$WORK/$dem.tif" "$WORK/sm.tif" 2> "$WORK/err"
 		grep -q "rendering with --smooth exact" "$WORK/err" &&
@@ -224,7 +224,7 @@ for spec in "spike|-n 5" "huge|-n 3" "int16|-n 4"; do
 done
 for dem in bumps cliff checker dome; do
 	"$EXSHADE" -q --smooth exact -n 6 "$WORK/$dem.tif" "$WORK/ex.tif"
-	for sm in pyramid recursive; do
+	for sm in pyramid; do
 		"$EXSHADE" -q --smooth $sm -n 6 "$WORK/$dem.tif" "$WORK/sm.tif"
 		check "$dem: --smooth $sm within 3 levels of exact, 99.9 % within 1" \
 			"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
@@ -254,36 +254,30 @@ b = ds.GetRasterBand(1); a = b.ReadAsArray(); a[690, 695] = 1e6; b.WriteArray(a)
 fi
 # and on the small, polar and extreme-parameter cases.  Not on bumps under
 # a zenith light: where n_{i+1} points at the light the eps guard turns a
-# normal's error into a / eps = 3e4 times as much c_i, and recursive's
-# 1e-4 kernel error gives 6 levels on 2 of 4800 cells there (pyramid's
-# stays within the bounds).
+# normal's error into a / eps = 3e4 times as much c_i.
 for spec in "tiny1x9|-n 13" "tiny9x1|-n 13" "tiny2x2|-n 13" "tiny3x3|-n 13" "onecell|-n 3" "checker|-n 13" \
             "pole|-n 5" "spole|-n 5" "bumps|-a 1e6 -n 5" "bumps|-p -3 -n 13" "bumps|-p 3 -n 13" \
             "bumps|--sigma 200 -n 4" "dome|-alt 90 -n 9"; do
 	dem=${spec%%|*}; opts=${spec#*|}
 	# shellcheck disable=SC2086
 	"$EXSHADE" -q --smooth exact $opts "$WORK/$dem.tif" "$WORK/ex.tif"
-	for sm in pyramid recursive; do
+	for sm in pyramid; do
 		# shellcheck disable=SC2086
 		"$EXSHADE" -q --smooth $sm $opts "$WORK/$dem.tif" "$WORK/sm.tif"
 		check "$dem $opts: --smooth $sm within 3 levels of exact, 99.9 % within 1" \
 			"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
 	done
 done
-# recursive filters at sigma = 128, 181 and 256 against exact (and the
-# fold beyond the raster); on 800 x 800 these are still recursive (a
-# recursion longer than twice the raster falls back to exact)
+# wide scales against exact: sigma = 128, 256, 300 and 380 (the fold
+# beyond the raster on 800 x 800, and a pyramid deeper than it on 1200)
 "$TOOLS/../samples/make-sample" fractal "$WORK/f.tif" 800
-# and beyond 256 on 1200 x 1200, still recursive
 "$TOOLS/../samples/make-sample" fractal "$WORK/f1200.tif" 1200
 for s in "128 -n 2|f" "256 -n 1|f" "300 -n 1|f1200" "380 -n 1|f1200"; do
 	dem=$WORK/${s#*|}.tif; s=${s%|*}
 	"$EXSHADE" -q --smooth exact --sigma $s "$dem" "$WORK/ex.tif"
-	"$EXSHADE" -q --smooth recursive --sigma $s "$dem" "$WORK/sm.tif"
-	"$EXSHADE" --explain --smooth recursive --sigma $s "$dem" | grep -Eq '^ +[0-9]+  exact' &&
-		bad "recursive --sigma $s: planned as exact" ||
-	check "recursive at --sigma $s within the bounds of exact ($(basename "$dem"))" \
+	"$EXSHADE" -q --smooth pyramid --sigma $s "$dem" "$WORK/sm.tif"
+	check "pyramid at --sigma $s within the bounds of exact ($(basename "$dem"))" \
 		"$TOOLS/rastercmp" -m -e 3 -f 1:0.001 "$WORK/ex.tif" "$WORK/sm.tif"
 done
-run "recursive at sigma 1e4, beyond the raster" --smooth recursive --sigma 1e4 -n 2 "$WORK/f.tif"
+run "pyramid at sigma 1e4, beyond the raster" --smooth pyramid --sigma 1e4 -n 2 "$WORK/f.tif"
 finish

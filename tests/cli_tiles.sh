@@ -43,7 +43,7 @@ tiled_equals() {
 }
 
 "$TOOLS/../samples/make-sample" fractal "$WORK/fractal.tif" 1500
-for sm in pyramid exact recursive; do
+for sm in pyramid exact; do
 	mosaic_equals "radial hill" "$SAMPLES/radial-hill.tif" --smooth $sm
 done
 mosaic_equals "radial hill, lambert" "$SAMPLES/radial-hill.tif" -m lambert
@@ -56,7 +56,6 @@ for b in 2 3 4 5 6 7; do
 	tiled_equals "fractal 1500, b=$b" "$WORK/fractal.tif" -n $b -ot Float32
 done
 tiled_equals "fractal 1500, b=9, exact" "$WORK/fractal.tif" -n 9 --smooth exact -ot Float32
-tiled_equals "fractal 1500, b=9, recursive" "$WORK/fractal.tif" -n 9 --smooth recursive -ot Float32
 # Output layouts.  GeoTIFF is tiled 256 x 256 by default and tiles are
 # cut on its blocks (written as they come); a striped one gets bands of
 # whole rows; odd blocks are followed; COG goes through a tiled stage.
@@ -92,7 +91,7 @@ cmp -s "$WORK/t1.tif" "$WORK/t2.tif" && ok "--threads 1 and --threads 2 write id
 
 if [ -d "$SHARED_DATA" ]; then
 	D=$SHARED_DATA
-	for sm in pyramid exact recursive; do
+	for sm in pyramid exact; do
 		mosaic_equals "jacksboro" "$D/jacksboro_fault_dem.tif" --smooth $sm
 	done
 	mosaic_equals "luxembourg (nodata)" "$D/terra_elev_luxembourg.tif" -n 6
