@@ -34,8 +34,21 @@ libexshade_a_SOURCES = \
 # The command line front end.
 bin_PROGRAMS = exshade
 exshade_SOURCES = src/main.c src/opt.h src/opt.c src/msg.h src/msg.c \
-	src/explain.h src/explain.c src/colours.h src/colours.c
+	src/explain.h src/explain.c src/colours.h src/colours.c \
+	src/tune.h src/tune.c
+nodist_exshade_SOURCES = src/tune_files.c
 exshade_LDADD = $(CORE_LIBS)
+
+# The tuning page (--tune): its HTML, script and shaders are files of
+# tune/, built into exshade as C strings by tune/embed.awk.
+TUNE_FILES = $(srcdir)/tune/page.html $(srcdir)/tune/tune.js \
+	$(srcdir)/tune/quad.glsl $(srcdir)/tune/shade.glsl \
+	$(srcdir)/tune/colour.glsl
+src/tune_files.c: $(TUNE_FILES) $(srcdir)/tune/embed.awk
+	$(AM_V_GEN)$(MKDIR_P) src && \
+	$(AWK) -f $(srcdir)/tune/embed.awk $(TUNE_FILES) > $@-t && mv $@-t $@
+CLEANFILES = src/tune_files.c
+EXTRA_DIST = $(TUNE_FILES) tune/embed.awk tune/README.md
 
 dist_man_MANS = man/exshade.1
 
@@ -46,9 +59,9 @@ samples_make_sample_LDADD = $(GDAL_LIBS) -lm
 noinst_DATA = samples/radial-hill.tif
 samples/radial-hill.tif: samples/make-sample$(EXEEXT)
 	$(AM_V_GEN)samples/make-sample$(EXEEXT) radial-hill $@
-CLEANFILES = samples/radial-hill.tif
+CLEANFILES += samples/radial-hill.tif
 
-EXTRA_DIST = COPYING README.md samples/README.md
+EXTRA_DIST += COPYING README.md samples/README.md
 
 include tests/Makefile.inc
 

@@ -27,6 +27,7 @@
 #include "plan.h"
 #include "render.h"
 #include "spacing.h"
+#include "tune.h"
 
 /* OUTPUT may not be the INPUT file: it would be overwritten while read. */
 static int same_file(const char *a, const char *b)
@@ -61,6 +62,15 @@ static void remove_temp_on_signal(const char *path, const char *stage)
 	signal(SIGINT, on_signal);
 	signal(SIGTERM, on_signal);
 	signal(SIGHUP, on_signal);
+}
+
+/* The --tune page's temporary file, for the same handler. */
+static void tune_temp(const char *path)
+{
+	if (path)
+		remove_temp_on_signal(path, NULL);
+	else
+		temp_path[0] = '\0';
 }
 
 /* The output grid (-outsize, -tr): OW x OH pixels over the window,
@@ -436,6 +446,9 @@ static int run(const struct options *o)
 		          "output, name OUTPUT -)", o->output);
 		goto fail;
 	}
+	/* --tune without a window: the page shades the DEM averaged down. */
+	if (o->tune && tune_average(o, &d) < 0)
+		goto fail;
 	if (window(o, d, win) < 0)
 		goto fail;
 	if (!(sp = spacing_new(d->gt, d->height, d->srs, o->scale)))
@@ -471,6 +484,13 @@ static int run(const struct options *o)
 	int ow, oh;
 	if (output_size(o, d, win, &ow, &oh) < 0)
 		goto fail;
+	if (o->tune) {
+		msg_set_quiet(o->quiet);
+		if (tune_write(o, d, sp, &job, win, tune_temp) < 0)
+			goto fail;
+		status = EXIT_OK;
+		goto done;
+	}
 	if (o->explain) {
 		explain_print(o, d, sp, &job, o->scales == 0, &compose, bands,
 		              nbands);
@@ -583,6 +603,11 @@ int main(int argc, char **argv)
 		return EXIT_USAGE;
 	case OPT_RUN:
 		break;
+	}
+	if (tune_check(&o) < 0) {
+		msg_error("%s", error_message());
+		opt_free(&o);
+		return EXIT_USAGE;
 	}
 #ifdef _OPENMP
 	if (o.threads > 0)

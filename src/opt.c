@@ -32,6 +32,7 @@ enum {
 	O_VERSION, O_SMOOTH, O_MEMLIMIT, O_SRCWIN, O_PROJWIN,
 	O_AZ2, O_COLORMAP, O_GAMMA, O_COLORMAP2D, O_TINT, O_BLEND, O_ALPHA,
 	O_LAYERS, O_FOCUS, O_FOCUS_RADIUS, O_PRINCIPAL, O_OUTSIZE, O_TR,
+	O_TUNE, O_TUNE_SIZE,
 };
 
 /* One table: getopt's names, the help text and the man page's order. */
@@ -138,6 +139,12 @@ static const struct opt_entry table[] = {
 	{ NULL, "-j, --threads", "N",
 	  "threads (default: one per core); the output is the same for any N",
 	  { "threads" }, O_THREADS },
+	{ "Tuning page", "--tune", NULL,
+	  "write OUTPUT as one self-contained HTML page that re-shades live "
+	  "(WebGL2) as sliders move", { "tune" }, O_TUNE },
+	{ NULL, "--tune-size", "N",
+	  "without a window, the page's longer side: the DEM averaged down to "
+	  "N pixels, 16..4096 (default 1024)", { "tune-size" }, O_TUNE_SIZE },
 	{ "Other", "-q, --quiet", NULL, "no progress", { "quiet" }, O_QUIET },
 	{ NULL, "--explain", NULL,
 	  "print the plan to stdout and exit without rendering",
@@ -477,6 +484,12 @@ static int take(int id, const char *arg, struct options *o)
 	case O_EXPLAIN:
 		o->explain = true;
 		return 0;
+	case O_TUNE:
+		o->tune = true;
+		return 0;
+	case O_TUNE_SIZE:
+		o->has_tune_size = true;
+		return opt_integer("--tune-size", arg, 16, 4096, &o->tune_size);
 	}
 	error_set("internal: option %d", id);
 	return -1;
@@ -501,6 +514,7 @@ static void defaults(struct options *o)
 	o->azimuth2 = 45;
 	o->gamma = 2.2;
 	o->blend = COMPOSE_MULTIPLY;
+	o->tune_size = 1024;
 }
 
 /* Options that make sense only together, checked once all are read. */

@@ -35,6 +35,8 @@ struct options {
 	char **create_options;      /* CSL list, owned */
 	GDALDataType type;
 	bool quiet, explain;
+	bool tune, has_tune_size;   /* --tune: OUTPUT is the tuning page */
+	int tune_size;              /* its longer side without a window */
 	double mem_limit;           /* bytes */
 	int threads;                /* 0: one per core */
 	bool has_srcwin, has_projwin;

@@ -84,6 +84,11 @@ static char *temp_name(const char *path)
 	return t;
 }
 
+char *output_temp_name(const char *path)
+{
+	return temp_name(path);
+}
+
 /* The stage of a via_copy output: beside OUTPUT, or in the temporary
  * folder ($TMPDIR, else /tmp) for standard output. */
 static char *stage_name(const struct output *o)

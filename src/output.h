@@ -80,6 +80,10 @@ const char *output_temp_path(const struct output *o);
 /* The stage (output.c), or NULL, for the same handler. */
 const char *output_stage_path(const struct output *o);
 void output_abort(struct output *o);      /* frees O, removes the file */
+/* The temporary name beside PATH that outputs are written under before
+ * the rename (malloc'd; NULL when out of memory): for other files that
+ * follow the same rule (the --tune page). */
+char *output_temp_name(const char *path);
 
 /* The encodings of method.md section 6. */
 static inline unsigned char output_byte(float c)

@@ -1,0 +1,41 @@
+#version 300 es
+// colour.glsl - c (and c') to what the page shows, each value as the
+// Byte exshade writes (method.md sections 6 and 7; src/output.c,
+// src/colormap.c, src/colormap2d.c): grey maps as 1 + round(254 v),
+// colour maps as round(255 v) per component; nodata transparent.
+precision highp float;
+precision highp int;
+
+uniform sampler2D shaded;         // (c, c', valid, 0) from shade.glsl
+uniform int colormap;             // 0 gray, 1 gamma, 2 gooch, 3 duotone
+uniform float gamma;
+
+out vec4 colour;
+
+// A grey level as exshade's Byte output, and a colour component.
+float grey_byte(float v) { return (1.0 + floor(254.0 * v + 0.5)) / 255.0; }
+vec3 colour_byte(vec3 v) { return floor(255.0 * clamp(v, 0.0, 1.0) + 0.5) / 255.0; }
+
+void main()
+{
+	vec4 s = texelFetch(shaded, ivec2(gl_FragCoord.xy), 0);
+	if (s.z == 0.0) {
+		colour = vec4(0.0);
+		return;
+	}
+	float c = clamp(s.x, 0.0, 1.0), c2 = clamp(s.y, 0.0, 1.0);
+	vec3 rgb;
+	if (colormap == 0) {                     // gray
+		rgb = vec3(grey_byte(c));
+	} else if (colormap == 1) {              // gamma: c^(1/G), grey
+		rgb = vec3(grey_byte(pow(c, 1.0 / gamma)));
+	} else if (colormap == 2) {              // gooch: cool to warm
+		rgb = colour_byte((1.0 - c) * vec3(0.16, 0.16, 0.56) +
+		                  c * vec3(0.88, 0.88, 0.48));
+	} else {                                 // duotone: c along x, c' along y
+		vec3 r0 = mix(vec3(0.0), vec3(1.0, 0.5, 0.0), c);     // c' = 0
+		vec3 r1 = mix(vec3(0.0, 0.5, 1.0), vec3(1.0), c);     // c' = 1
+		rgb = colour_byte(mix(r0, r1, c2));
+	}
+	colour = vec4(rgb, 1.0);
+}
