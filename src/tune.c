@@ -11,12 +11,13 @@
  * m_i is a blur of (-w zx, -w zy, w), linear in z in its first two
  * components, so n_i at z is normalize(z nx, z ny, nz) of n_i at 1.
  *
- * Encoding: each component as a 16-bit integer (n 32767; an error of at
- * most 1.5e-5, which the gain a of at most a few hundred keeps under a
- * tenth of a Byte level), predicted from its neighbours (JPEG-LS's median
- * predictor), zigzagged, split into low and high bytes and deflated
- * (zlib, through GDAL); heights as Float32 split into their four bytes
- * and deflated; base64 in the page.  The page undoes it with the
+ * Encoding: each component as a 16-bit integer, round(8191 n) (an error of
+ * at most 6.1e-5: at a = 30 about 95 % of the pixels have the CLI's Byte
+ * and the others are 1 off; 32767 would give 99 % but a third more
+ * bytes, and 1024^2 at b = 13 over 24 MB), predicted from its neighbours
+ * (JPEG-LS's median predictor), zigzagged, split into low and high bytes
+ * and deflated (zlib, through GDAL); heights as below; base64 in the
+ * page.  The page undoes it with the
  * browser's DecompressionStream. */
 #include <errno.h>
 #include <stdarg.h>
@@ -42,7 +43,7 @@
 extern const char tune_page_html[], tune_tune_js[], tune_shade_glsl[],
 	tune_colour_glsl[], tune_quad_glsl[];
 
-#define QUANT 32767.0
+#define QUANT 8191.0
 #define STEEPEST_TERRAIN 100.0   /* as main.c: the fast smoothings' limit */
 
 /* ---- options ---- */
@@ -545,12 +546,24 @@ static int put_data(struct page *pg, const struct normals *nm)
 		rc = put_blob(pg, id, buf, 4 * n, &bytes);
 	}
 	if (rc == 0) {
-		/* Heights: the four bytes of each float, plane by plane. */
+		/* Heights, for the cursor's readout: floats rounded to 16 bits
+		 * of mantissa (whole numbers exact to 131072), their bits less
+		 * those of the cell to the left (or above, in column 0), the four
+		 * bytes plane by plane. */
+		uint32_t prev = 0, first = 0;
 		for (size_t i = 0; i < n; i++) {
 			uint32_t u;
 			memcpy(&u, &nm->z[i], 4);
+			if (isfinite(nm->z[i]))
+				u = (u + 0x40u) & ~(uint32_t)0x7f;
+			if (i % (size_t)nm->w == 0) {
+				prev = first;
+				first = u;
+			}
+			uint32_t r = u - prev;
+			prev = u;
 			for (int k = 0; k < 4; k++)
-				buf[k * n + i] = (unsigned char)(u >> (8 * k));
+				buf[k * n + i] = (unsigned char)(r >> (8 * k));
 		}
 		rc = put_blob(pg, "heights", buf, 4 * n, &bytes);
 	}

@@ -469,7 +469,7 @@ function readout(e) {
 	let text = `pixel ${x}, ${y} (of the page): c = ${v[0].toFixed(4)}`;
 	if (state.colormap === 'duotone')
 		text += `, c' = ${v[1].toFixed(4)}`;
-	text += `, height ${Number(h.toPrecision(7))}`;
+	text += `, height ${Number(h.toPrecision(6))}`;
 	$('readout').textContent = text;
 }
 
@@ -493,10 +493,23 @@ async function main() {
 		unpredict(parts[i], 2 * W * H, l, 1);
 		layers.push(l);
 	}
+	// heights: bits less those of the cell to the left (column 0: above)
 	const hb = parts[B + 1], n = W * H, hu = new Uint32Array(n);
-	for (let i = 0; i < n; i++)
-		hu[i] = hb[i] | (hb[n + i] << 8) | (hb[2 * n + i] << 16) | (hb[3 * n + i] << 24);
+	for (let i = 0; i < n; i++) {
+		const r = hb[i] | (hb[n + i] << 8) | (hb[2 * n + i] << 16) | (hb[3 * n + i] << 24);
+		hu[i] = r + (i % W ? hu[i - 1] : i ? hu[i - W] : 0);
+	}
 	heights = new Float32Array(hu.buffer);
+	// A check of the decoding: the heights' range is the one exshade saw.
+	let lo = Infinity, hi = -Infinity;
+	for (const h of heights)
+		if (!isNaN(h)) {
+			lo = h < lo ? h : lo;
+			hi = h > hi ? h : hi;
+		}
+	const near = (u, v) => Math.abs(u - v) <= 1e-4 * Math.max(1, Math.abs(v));
+	if (lo <= hi && !(near(lo, meta.zmin) && near(hi, meta.zmax)))
+		throw new Error(`the page's heights are damaged (${lo} to ${hi}, not ${meta.zmin} to ${meta.zmax})`);
 	const decoded = performance.now() - td;
 	setup(layers);
 	draw();
