@@ -513,7 +513,7 @@ async function main() {
 	const decoded = performance.now() - td;
 	setup(layers);
 	draw();
-	const first = performance.now() - t0;
+	const first = performance.now();   // since the page was opened
 	const timing = { first_frame_ms: first, decode_ms: decoded };
 	if (bench) {
 		const times = [];
