@@ -50,3 +50,10 @@ done
 convert "$tmp/multidirectional.png" "$tmp/igor.png" "$tmp/curvature.png" +append \
 	"$top/doc/peers.png"
 echo "wrote doc/peers.png from $dem"
+
+# The tuning page (--tune), as tests/cli_tune.sh's headless Chromium
+# shows it.
+if command -v chromium > /dev/null && [ -f "$top/Makefile" ]; then
+	(cd "$top" && TUNE_SCREENSHOT="$top/doc/tune.png" make check TESTS=tests/cli_tune.sh > /dev/null) &&
+		echo "wrote doc/tune.png"
+fi
