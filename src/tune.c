@@ -571,6 +571,17 @@ static int put_data(struct page *pg, const struct normals *nm)
 	return rc;
 }
 
+/* V as the shortest of %.15g, %.16g, %.17g that reads back as V. */
+static const char *num(char buf[32], double v)
+{
+	for (int p = 15; p <= 17; p++) {
+		snprintf(buf, 32, "%.*g", p, v);
+		if (strtod(buf, NULL) == v)
+			break;
+	}
+	return buf;
+}
+
 /* The page's description of itself: what it holds, where from, and the
  * options it starts with (JSON). */
 static void put_meta(struct page *pg, const struct options *o,
@@ -594,14 +605,20 @@ static void put_meta(struct page *pg, const struct options *o,
 	puts_(pg, ",\"page_sh\":");
 	put_json_shell(pg, o->output);
 	/* OUTPUT of the command the page shows: PAGE with .tif for .html */
-	snprintf(buf, sizeof buf, "%s", o->output);
-	char *dot = strrchr(buf, '.'), *slash = strrchr(buf, '/');
+	size_t len = strlen(o->output);
+	char *tif = malloc(len + 5);
+	if (!tif) {
+		pg->failed = ENOMEM;
+		return;
+	}
+	memcpy(tif, o->output, len + 1);
+	char *dot = strrchr(tif, '.'), *slash = strrchr(tif, '/');
 	if (dot && (!slash || dot > slash))
 		*dot = '\0';
-	if (strlen(buf) + 5 < sizeof buf)
-		strcat(buf, ".tif");
+	strcat(tif, ".tif");
 	puts_(pg, ",\"render_sh\":");
-	put_json_shell(pg, buf);
+	put_json_shell(pg, tif);
+	free(tif);
 	puts_(pg, ",\"crs\":");
 	put_json_string(pg, crs);
 	const char *spacing = sp->kind == SPACING_GEOGRAPHIC
@@ -618,21 +635,22 @@ static void put_meta(struct page *pg, const struct options *o,
 	     "\"source_width\":%d,\"source_height\":%d,\"window\":[%d,%d,%d,%d]",
 	     mode, nm->w, nm->h, src_w, src_h, win[0], win[1], win[2], win[3]);
 	/* The options the page cannot change, as command-line words. */
-	char fixed[512] = "", window[256] = "";
-	snprintf(fixed, sizeof fixed, "--sigma %.17g --smooth %s", o->sigma,
+	char fixed[512] = "", window[256] = "", n1[32], n2[32], n3[32], n4[32];
+	snprintf(fixed, sizeof fixed, "--sigma %s --smooth %s", num(n1, o->sigma),
 	         o->smooth);
 	if (o->band != 1)
 		snprintf(fixed + strlen(fixed), sizeof fixed - strlen(fixed),
 		         " -b %d", o->band);
 	if (o->scale > 0)
 		snprintf(fixed + strlen(fixed), sizeof fixed - strlen(fixed),
-		         " -s %.17g", o->scale);
+		         " -s %s", num(n1, o->scale));
 	if (o->has_srcwin)
 		snprintf(window, sizeof window, "-srcwin %d %d %d %d", o->srcwin[0],
 		         o->srcwin[1], o->srcwin[2], o->srcwin[3]);
 	else if (o->has_projwin)
-		snprintf(window, sizeof window, "-projwin %.17g %.17g %.17g %.17g",
-		         o->projwin[0], o->projwin[1], o->projwin[2], o->projwin[3]);
+		snprintf(window, sizeof window, "-projwin %s %s %s %s",
+		         num(n1, o->projwin[0]), num(n2, o->projwin[1]),
+		         num(n3, o->projwin[2]), num(n4, o->projwin[3]));
 	puts_(pg, ",\"fixed\":");
 	put_json_string(pg, fixed);
 	puts_(pg, ",\"window_opt\":");

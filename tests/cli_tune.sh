@@ -18,6 +18,7 @@ OLINDA=$DATA/olinda_dem_utm25s.tif
 FORT=$DATA/pysheds_dem_fortworth.tif
 COMPARE=$SRCDIR/tests/tune_compare.py
 CLI_EXTRA=
+WINPX=
 unset CLI_FRAG
 
 # ---- errors (no browser needed) ----
@@ -100,7 +101,7 @@ compare() {
 		return
 	fi
 	set -- $win
-	local xywh=
+	local xywh=$WINPX
 	[ $# -eq 5 ] && [ "$1" = -srcwin ] && xywh="$2 $3 $4 $5"
 	printf '%s\t%s\t%s\t%s\t%s\n' "$page" "$frag" "$out" "$dem" "$xywh" >> "$LIST"
 }
@@ -129,6 +130,13 @@ for frag in "" "az=300" "alt=20" "a=60" "p=-1.2" "contrast=1.6" "b=4" "z=2.5" \
 	"az=10&alt=60&a=45&p=-0.3&contrast=0.8&b=6&z=1.7&colormap=duotone&az2=200"; do
 	compare jacksboro "$WORK/jack.html" "$frag" "$JACK" $WIN
 done
+
+# -projwin: the window in map coordinates (pixels 16 159 120 120).
+WIN="-projwin -84.4 36.6 -84.3 36.5"
+check "page for a -projwin window" "$EXSHADE" -q --tune $WIN "$JACK" "$WORK/projwin.html"
+WINPX="16 159 120 120"
+compare projwin "$WORK/projwin.html" "b=8&alt=35" "$JACK" $WIN
+WINPX=
 
 # Holes (nodata outside Luxembourg's border), in degrees.
 WIN="-srcwin 4 3 86 84"

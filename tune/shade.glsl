@@ -12,7 +12,7 @@ precision highp isampler2DArray;
 #define EPS 1e-3                  // the guard of the projected light
 
 uniform isampler2DArray normals;  // layer i: n_i at z = 1, (nx, ny) * quant
-uniform float quant;
+uniform float quant;              // the scale of the integers (8191)
 uniform int rows;                 // the raster's height (row 0 north)
 uniform float z;                  // the z factor
 uniform int method;               // 0 exaggerated, 1 toon, 2 cosine, 3 lambert
@@ -28,7 +28,7 @@ out vec4 result;
 // (m_i blurs (-w zx, -w zy, w), linear in z in its first two components).
 vec3 normal_at(ivec2 p, int i)
 {
-	vec2 m = vec2(texelFetch(normals, ivec3(p, i), 0).xy) / quant;
+	vec2 m = vec2(texelFetch(normals, ivec3(p, i), 0).xy) * (1.0 / quant);
 	float nz = sqrt(max(0.0, 1.0 - dot(m, m)));
 	return normalize(vec3(z * m, nz));
 }
@@ -51,7 +51,7 @@ float shade(ivec2 p, vec3 l)
 			break;
 		vec3 ni1 = normal_at(p, i + 1);
 		vec3 pi = l - ni1 * dot(ni1, l);                  // eq. 4
-		vec3 lhat = pi / sqrt(dot(pi, pi) + EPS * EPS);
+		vec3 lhat = pi * inversesqrt(dot(pi, pi) + EPS * EPS);
 		float ci = clamp(a * dot(ni, lhat), -1.0, 1.0);   // eq. 3
 		sum += k[i] * ci;
 		ni = ni1;

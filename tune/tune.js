@@ -452,11 +452,15 @@ function changed() {
 }
 
 function readout(e) {
+	// the picture inside the element (object-fit: contain)
 	const r = canvas.getBoundingClientRect();
-	const x = Math.floor((e.clientX - r.left) * W / r.width);
-	const y = Math.floor((e.clientY - r.top) * H / r.height);
-	if (x < 0 || y < 0 || x >= W || y >= H)
+	const f = Math.min(r.width / W, r.height / H);
+	const x0 = r.left + (r.width - f * W) / 2, y0 = r.top + (r.height - f * H) / 2;
+	const x = Math.floor((e.clientX - x0) / f), y = Math.floor((e.clientY - y0) / f);
+	if (x < 0 || y < 0 || x >= W || y >= H) {
+		$('readout').textContent = 'move over the image';
 		return;
+	}
 	const h = heights[y * W + x];
 	if (isNaN(h)) {
 		$('readout').textContent = `pixel ${x}, ${y}: nodata`;
