@@ -43,20 +43,27 @@ float shade(ivec2 p, vec3 l)
 		return clamp(0.5 + 0.5 * dot(n0, l), 0.0, 1.0);
 	if (method == 3)                          // lambert, gdaldem
 		return max(0.0, dot(n0, l));
-	// exaggerated, paper eqs. 3-5
+	// exaggerated, paper eqs. 3-5.  For unit n_{i+1} and l, eq. 4's
+	// p_i = l - n_{i+1} (n_{i+1} . l) has |p_i|^2 = 1 - (n_{i+1} . l)^2 and
+	// n_i . p_i = n_i . l - (n_i . n_{i+1}) (n_{i+1} . l): two dot products
+	// a band, n_i . l being the band before's n_{i+1} . l.
 	float sum = 0.0;
 	vec3 ni = n0;
+	float nil = dot(n0, l);                                 // n_i . l
 	for (int i = 0; i < MAX_SCALES; i++) {
 		if (i >= b)
 			break;
 		vec3 ni1 = normal_at(p, i + 1);
-		vec3 pi = l - ni1 * dot(ni1, l);                  // eq. 4
-		vec3 lhat = pi * inversesqrt(dot(pi, pi) + EPS * EPS);
-		float ci = clamp(a * dot(ni, lhat), -1.0, 1.0);   // eq. 3
+		float s = dot(ni1, l);                              // n_{i+1} . l
+		float nip = nil - dot(ni, ni1) * s;                 // n_i . p_i, eq. 4
+		float pp = max(0.0, 1.0 - s * s);                   // |p_i|^2
+		// c_i = clamp(a (n_i . lhat)), lhat = p_i / sqrt(|p_i|^2 + eps^2)
+		float ci = clamp(a * nip * inversesqrt(pp + EPS * EPS), -1.0, 1.0);  // eq. 3
 		sum += k[i] * ci;
 		ni = ni1;
+		nil = s;
 	}
-	return clamp(0.5 + 0.5 * (k[b] * dot(ni, l) + sum), 0.0, 1.0);  // eq. 5
+	return clamp(0.5 + 0.5 * (k[b] * nil + sum), 0.0, 1.0);  // eq. 5, n_b . l
 }
 
 void main()
