@@ -1,0 +1,195 @@
+"""exshade's command-line options as the plugin offers them: one table.
+
+This is the only place that knows exshade's options: the flag, the default
+exshade itself uses, the lists of names, and the words of the man page
+(man/exshade.1, OPTIONS).  The algorithms pick options from it by key and
+algorithm.py turns them into Processing parameters and into a command line.
+Plain Python, no QGIS: qgis/tests/options_sync.py checks the table against
+`exshade --help` (every flag exists, the defaults and the lists of names
+agree), so a change to the command line shows up there.
+
+An option whose value is unset, or equal to exshade's own default, is not
+passed at all: exshade decides, so the plugin renders what the command
+renders with the same options.  Ranges are checked by exshade, not by the
+dialog, so its error message (and its limits) are the ones the user sees.
+"""
+
+# The lists of names, each in the order of the man page; the first is
+# exshade's default where there is one.
+METHODS = ('exaggerated', 'toon', 'cosine', 'lambert', 'multidirectional',
+           'combined', 'igor', 'curvature')
+SMOOTHINGS = ('pyramid', 'exact', 'recursive')
+OUTPUT_TYPES = ('Byte', 'UInt16', 'Float32')
+COLORMAPS = ('gray', 'gamma', 'gooch')
+COLORMAPS_2D = ('duotone', 'gray2d')
+BLENDS = ('multiply', 'soft')
+
+
+class Option:
+    """One option of the command line.
+
+    kind: 'enum', 'number', 'int', 'band', 'point', 'file', 'string',
+    'options' (creation options, repeated -co), 'bool' (a flag) or
+    'extra' (free command-line text).
+    default: the value exshade uses when the option is absent, or None when
+    that depends on the raster or on other options (then the parameter is
+    "not set" unless the user sets it).
+    auto: a value that means "exshade's default" (0 for b, s, R).
+    """
+
+    def __init__(self, key, flag, kind, label, help, default=None,
+                 choices=(), auto=None, advanced=False, file_filter=''):
+        self.key = key
+        self.flag = flag
+        self.kind = kind
+        self.label = label
+        self.help = help
+        self.default = default
+        self.choices = tuple(choices)
+        self.auto = auto
+        self.advanced = advanced
+        self.file_filter = file_filter
+
+
+OPTIONS = [
+    Option('METHOD', '-m', 'enum', 'Shading method',
+           'exaggerated (the default: soft-toon shading at many scales), '
+           'toon, cosine, lambert, multidirectional, combined, igor or '
+           'curvature. See Methods in exshade(1).',
+           default='exaggerated', choices=METHODS),
+    Option('BAND', '-b', 'band', 'Band number',
+           'Input band, from 1 to the number of bands (default 1). Its data '
+           'type must be real: complex bands are refused.', default=1),
+    Option('AZIMUTH', '-az', 'number', 'Azimuth of the light',
+           'Light azimuth az, in degrees clockwise from north (default 315, '
+           'the north-west). Any finite number is accepted.', default=315),
+    Option('ALTITUDE', '-alt', 'number', 'Altitude of the light',
+           'Light altitude alt, in degrees above the horizon, 0..90 '
+           '(default 45).', default=45),
+    Option('ZFACTOR', '-z', 'number', 'Z factor (vertical exaggeration)',
+           'Vertical exaggeration: heights are multiplied by F, > 0 '
+           '(default 1). Use 0.3048 for heights in feet.', default=1),
+    Option('SCALE', '-s', 'number',
+           'Scale (ratio of vertical units to horizontal), 0 for automatic',
+           'Horizontal units times F give vertical units, as in gdaldem, '
+           '> 0 (default: from the CRS, see Ground geometry: geographic '
+           'rasters are measured on the ellipsoid, so no 111120 is needed). '
+           '0 leaves it to exshade.', default=0, auto=0),
+    Option('EXAGGERATION', '-a', 'number', 'Exaggeration a (soft-toon gain)',
+           'Soft-toon gain a, 0..1e9 (default 30; 3 with the curvature '
+           'method), used by exaggerated, toon and curvature. Larger values '
+           'make the clamp sharper and the detail stronger; with 0, toon and '
+           'curvature are a flat grey and exaggerated shows only its base '
+           'coat. Not set: exshade\'s default for the method.'),
+    Option('SCALES', '-n', 'int',
+           'Number of smoothing scales b, 0 for automatic',
+           'Number of smoothing scales b, a whole number 1..16 (default: '
+           'from the raster size, 2..13, see Scales and weights). 0 leaves '
+           'it to exshade.', default=0, auto=0),
+    Option('POWER', '-p', 'number', 'Power p of the band weights',
+           'Power P: the band weights k_i are proportional to sigma_i^P, '
+           '-10..10 (default -0.5).', default=-0.5, advanced=True),
+    Option('SIGMA', '--sigma', 'number', 'Finest smoothing width sigma1 (pixels)',
+           'Finest smoothing width sigma1, in pixels, > 0 and at most 1e6 '
+           '(default 1).', default=1, advanced=True),
+    Option('CONTRAST', '--contrast', 'number', 'Contrast K (sum of the band weights)',
+           'Sum K of the band weights k_0 .. k_b, 0..1e9 (default 1; beyond '
+           'some tens, every term is saturated anyway).', default=1,
+           advanced=True),
+    Option('SMOOTH', '--smooth', 'enum', 'Smoothing',
+           'How the smoothed normals are computed: pyramid (the default: a '
+           'Gaussian pyramid, close to exact and faster), exact (the '
+           'reference: the sampled Gaussian truncated at 4 sigma, slower for '
+           'wide scales) or recursive (Deriche\'s recursive Gaussian filter). '
+           'See Smoothing.', default='pyramid', choices=SMOOTHINGS,
+           advanced=True),
+    Option('PRINCIPAL', '--principal', 'number',
+           'Principal-direction light adjustment S (0: off)',
+           'Principal-direction light adjustment of strength S, 0..1e6 '
+           '(default 0, off): each band\'s light is nudged toward the first '
+           'principal direction with s = S sigma_i^2 (ground units). See '
+           'Principal directions.', default=0, advanced=True),
+    Option('FOCUS', '--focus', 'point', 'Attention: focus point',
+           'Attention: the detail fades with ground distance from this '
+           'point (converted to the input\'s CRS); multiscale methods only. '
+           'See Attention.', advanced=True),
+    Option('FOCUS_RADIUS', '--focus-radius', 'number',
+           'Focus radius R (ground units of the input\'s CRS), 0 for automatic',
+           'The ground distance, > 0, at which the finest detail band is '
+           'gone (default: a quarter of the raster\'s smaller side); only '
+           'with a focus point. 0 leaves it to exshade.', default=0, auto=0,
+           advanced=True),
+    Option('COLORMAP', '--colormap', 'enum', 'Colour map of the shading',
+           '1D colour map of the shading c: gray, gamma or gooch (not set: '
+           'the plain grey levels). See Colour, two lights and tints.',
+           choices=COLORMAPS, advanced=True),
+    Option('GAMMA', '--gamma', 'number', 'Gamma G of the gamma colour map',
+           'Exponent of the gamma map, c^(1/G), > 0 and at most 1e6 '
+           '(default 2.2); only with the gamma colour map.', default=2.2,
+           advanced=True),
+    Option('COLORMAP2D', '--colormap2d', 'enum', '2D colour map',
+           '2D colour map of (c, c\'), the shadings from the two lights: '
+           'duotone or gray2d (or an image file, below).',
+           default=None, choices=COLORMAPS_2D),
+    Option('COLORMAP2D_FILE', '--colormap2d', 'file',
+           '2D colour map image (instead of the named map)',
+           'An image file read as the 2D colour map: c along x, c\' along y. '
+           'When set, it replaces the named map.',
+           file_filter='Images (*.png *.tif *.tiff *.jpg *.jpeg);;All files (*)'),
+    Option('AZIMUTH2', '-az2', 'number', 'Azimuth of the second light',
+           'Azimuth of the second light, like the azimuth (default 45, the '
+           'north-east); its altitude is the altitude of the first.',
+           default=45),
+    Option('TINT', '--tint', 'file', 'Hypsometric tint (colour-relief file)',
+           'Hypsometric tint: a gdaldem color-relief file indexed by height, '
+           'blended with the shading.',
+           file_filter='Colour-relief files (*.txt *.cpt *.clr);;All files (*)'),
+    Option('BLEND', '--blend', 'enum', 'Blend mode',
+           'How the tint and the shading combine: multiply (the default) or '
+           'soft (soft light).', default='multiply', choices=BLENDS),
+    Option('ALPHA', '-alpha', 'bool', 'Add an alpha band (0 on nodata)',
+           'Add an alpha band, 0 on nodata.', default=False, advanced=True),
+    Option('OUTPUT_TYPE', '-ot', 'enum', 'Output data type',
+           'Byte (the default), UInt16 or Float32. See Output values. EXR '
+           'output is always Float32.', default='Byte', choices=OUTPUT_TYPES,
+           advanced=True),
+    Option('CREATION_OPTIONS', '-co', 'options', 'Creation options',
+           'Creation options passed to the driver, as in gdal_translate '
+           '(NAME=VALUE, several separated by |). GeoTIFF is tiled unless '
+           'TILED or BLOCKYSIZE is given.', advanced=True),
+    Option('EXTRA', '', 'extra', 'Additional command-line parameters',
+           'Further exshade options, as on the command line (for example '
+           '--mem-limit 2G -j 2); see exshade(1).', advanced=True),
+]
+
+BY_KEY = {o.key: o for o in OPTIONS}
+
+# The options of every algorithm, after its own ones.
+SHADING = ['METHOD', 'BAND', 'AZIMUTH', 'ALTITUDE', 'ZFACTOR', 'SCALE',
+           'EXAGGERATION', 'SCALES', 'POWER', 'SIGMA', 'CONTRAST', 'SMOOTH',
+           'PRINCIPAL', 'FOCUS', 'FOCUS_RADIUS']
+OUTPUT = ['ALPHA', 'OUTPUT_TYPE', 'CREATION_OPTIONS', 'EXTRA']
+
+
+def is_default(option, value):
+    """True when passing VALUE would change nothing: unset, automatic, or
+    exshade's own default."""
+    if value is None or value == '':
+        return True
+    if option.auto is not None and value == option.auto:
+        return True
+    if option.default is None:
+        return False
+    if option.kind in ('number', 'int', 'band'):
+        return float(value) == float(option.default)
+    return value == option.default
+
+
+def number_text(value):
+    """A number as exshade reads it: decimal, the shortest exact text
+    (repr gives back the same double), no hexadecimal, no exponent
+    surprises ('1e-05' is fine for exshade)."""
+    value = float(value)
+    if value == int(value) and abs(value) < 1e15:
+        return str(int(value))
+    return repr(value)
