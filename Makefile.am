@@ -51,6 +51,8 @@ CLEANFILES = samples/radial-hill.tif
 EXTRA_DIST = COPYING README.md samples/README.md
 
 include tests/Makefile.inc
+include qgis/Makefile.inc
+include debian/Makefile.inc
 
 # Benchmarks: speed and memory as ratios to gdaldem, never in make check.
 bench: all $(check_PROGRAMS)

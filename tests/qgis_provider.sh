@@ -1,0 +1,130 @@
+#!/bin/sh
+# The QGIS Processing provider through qgis_process (skips without QGIS):
+# its algorithms are listed, and each, run with some settings, writes what
+# exshade writes with the same options, bit for bit, on the sample, on a
+# DEM in degrees (n43) and on one with nodata (Luxembourg); a bad
+# parameter fails with exshade's own message and leaves no output; the
+# provider's setting for the program's path is used.
+. "$SRCDIR/tests/lib.sh"
+. "$SRCDIR/qgis/tests/qgis-env.sh"
+SAME="$QGIS_PYTHON $SRCDIR/qgis/tests/samepixels.py"
+
+qp list > "$WORK/list" 2>&1
+for alg in shade colour2d tint; do
+	if grep -q "exshade:$alg" "$WORK/list"; then ok "qgis_process list: exshade:$alg"
+	else bad "qgis_process list: no exshade:$alg"; sed 's/^/    /' "$WORK/list"; fi
+done
+qp help exshade:shade > "$WORK/help" 2>&1
+missing=
+for p in INPUT OUTPUT METHOD BAND AZIMUTH ALTITUDE ZFACTOR SCALE EXAGGERATION \
+	SCALES POWER SIGMA CONTRAST SMOOTH PRINCIPAL FOCUS FOCUS_RADIUS OUTPUT_TYPE \
+	CREATION_OPTIONS; do
+	grep -q "^$p:" "$WORK/help" || missing="$missing $p"
+done
+if [ -z "$missing" ]; then ok "qgis_process help exshade:shade: every parameter"
+else bad "qgis_process help exshade:shade: missing$missing"; fi
+
+# same NAME DEM ALG 'QGIS PARAMS' 'CLI OPTIONS' [EXT]: the plugin's output
+# equals the command's, bit for bit (every band, types, georeferencing).
+n=0
+same() {
+	local name=$1 dem=$2 alg=$3 qparams=$4 cli=$5 ext=${6:-tif}
+	n=$((n + 1))
+	local q="$WORK/q$n.$ext" c="$WORK/c$n.$ext"
+	# shellcheck disable=SC2086
+	if ! eval qp run "exshade:$alg" -- INPUT="$dem" $qparams OUTPUT="$q" > "$WORK/qp.out" 2>&1; then
+		bad "$name: qgis_process run exshade:$alg failed"; sed 's/^/    /' "$WORK/qp.out"; return
+	fi
+	# shellcheck disable=SC2086
+	if ! eval '"$EXSHADE" -q' $cli '"$dem" "$c"' > "$WORK/cli.out" 2>&1; then
+		bad "$name: exshade $cli failed"; sed 's/^/    /' "$WORK/cli.out"; return
+	fi
+	check "$name: exshade:$alg $qparams = exshade $cli, bit for bit" $SAME "$q" "$c"
+}
+
+S="$SAMPLES/radial-hill.tif"
+same "sample, defaults" "$S" shade "" ""
+same "sample, lambert" "$S" shade "METHOD=lambert AZIMUTH=200 ALTITUDE=30" "-m lambert -az 200 -alt 30"
+same "sample, curvature (a left to exshade: 3)" "$S" shade "METHOD=curvature" "-m curvature"
+same "sample, PNG output" "$S" shade "" "-of PNG" png
+same "sample, alpha, Float32" "$S" shade "ALPHA=true OUTPUT_TYPE=Float32" "-alpha -ot Float32"
+same "sample, gooch colour map" "$S" shade "COLORMAP=gooch" "--colormap gooch"
+same "sample, explicit defaults pass nothing" "$S" shade \
+	"METHOD=exaggerated AZIMUTH=315 ALTITUDE=45 ZFACTOR=1 SCALE=0 SCALES=0 POWER=-0.5 SIGMA=1 CONTRAST=1 SMOOTH=pyramid PRINCIPAL=0 OUTPUT_TYPE=Byte BAND=1" ""
+
+if [ -d "$SHARED_DATA" ]; then
+	N43="$SHARED_DATA/n43.tif"
+	LUX="$SHARED_DATA/terra_elev_luxembourg.tif"
+	same "n43 (degrees), defaults" "$N43" shade "" ""
+	same "n43, every shading option" "$N43" shade \
+		"AZIMUTH=280.5 ALTITUDE=35 ZFACTOR=2 EXAGGERATION=12 SCALES=6 POWER=-1 SIGMA=1.5 CONTRAST=2 SMOOTH=exact PRINCIPAL=1e-4 OUTPUT_TYPE=UInt16 CREATION_OPTIONS=COMPRESS=DEFLATE\|PREDICTOR=2" \
+		"-az 280.5 -alt 35 -z 2 -a 12 -n 6 -p -1 --sigma 1.5 --contrast 2 --smooth exact --principal 1e-4 -ot UInt16 -co COMPRESS=DEFLATE -co PREDICTOR=2"
+	same "n43, scale and focus (a point in EPSG:4326)" "$N43" shade \
+		"SCALE=111120 FOCUS='-79.5,43.4 [EPSG:4326]' FOCUS_RADIUS=20000" \
+		"-s 111120 --focus -79.5,43.4 --focus-radius 20000"
+	same "n43, focus given in EPSG:3857, converted to the DEM's CRS" "$N43" shade \
+		"FOCUS='-8849679.0,5373897.0 [EPSG:3857]'" \
+		"--focus $($QGIS_PYTHON -c 'from osgeo import osr; s=osr.SpatialReference(); s.ImportFromEPSG(3857); t=osr.SpatialReference(); t.ImportFromEPSG(4326); t.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER); s.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER); x,y,_=osr.CoordinateTransformation(s,t).TransformPoint(-8849679.0,5373897.0); print(repr(x)+","+repr(y))')"
+	same "n43, two lights, duotone" "$N43" colour2d "" "--colormap2d duotone"
+	same "n43, two lights, gray2d, -az2 100" "$N43" colour2d "COLORMAP2D=gray2d AZIMUTH2=100 METHOD=toon" \
+		"--colormap2d gray2d -az2 100 -m toon"
+	cat > "$WORK/tint.txt" <<-TINT
+	nv 0 0 0 0
+	0 70 120 160
+	80 110 160 90
+	200 200 180 120
+	400 255 255 255
+	TINT
+	same "n43, tint" "$N43" tint "TINT=$WORK/tint.txt" "--tint $WORK/tint.txt"
+	same "n43, tint, soft light, alpha" "$N43" tint "TINT=$WORK/tint.txt BLEND=soft ALPHA=true" \
+		"--tint $WORK/tint.txt --blend soft -alpha"
+	same "Luxembourg (nodata), defaults" "$LUX" shade "" ""
+	same "Luxembourg, alpha, Float32, recursive" "$LUX" shade "ALPHA=1 OUTPUT_TYPE=Float32 SMOOTH=recursive" \
+		"-alpha -ot Float32 --smooth recursive"
+	same "Luxembourg, two lights" "$LUX" colour2d "AZIMUTH=300 AZIMUTH2=30" "--colormap2d duotone -az 300 -az2 30"
+	same "Luxembourg, tint" "$LUX" tint "TINT=$WORK/tint.txt" "--tint $WORK/tint.txt"
+else
+	echo "# $SHARED_DATA not found: the n43 and Luxembourg cases are not run"
+fi
+
+# A bad parameter: exshade's own message, exit status not 0, no output.
+"$EXSHADE" -q -alt 100 "$S" "$WORK/x.tif" 2> "$WORK/cli.err" || true
+msg=$(head -1 "$WORK/cli.err")
+rc=0
+qp run exshade:shade -- INPUT="$S" ALTITUDE=100 OUTPUT="$WORK/bad.tif" > "$WORK/qp.out" 2>&1 || rc=$?
+if [ "$rc" -ne 0 ] && [ -n "$msg" ] && grep -qF -- "$msg" "$WORK/qp.out" && [ ! -e "$WORK/bad.tif" ]; then
+	ok "ALTITUDE=100: fails (status $rc) with exshade's message ($msg), no output"
+else
+	bad "ALTITUDE=100: status $rc, expected exshade's '$msg':"; sed 's/^/    /' "$WORK/qp.out"
+fi
+rc=0
+qp run exshade:tint -- INPUT="$S" TINT="$WORK/none.txt" OUTPUT="$WORK/bad.tif" > "$WORK/qp.out" 2>&1 || rc=$?
+"$EXSHADE" -q --tint "$WORK/none.txt" "$S" "$WORK/x.tif" 2> "$WORK/cli.err" || true
+msg=$(head -1 "$WORK/cli.err")
+if [ "$rc" -ne 0 ] && grep -qF -- "$msg" "$WORK/qp.out" && [ ! -e "$WORK/bad.tif" ]; then
+	ok "a missing tint file: fails with exshade's message ($msg)"
+else
+	bad "a missing tint file: status $rc, expected '$msg':"; sed 's/^/    /' "$WORK/qp.out"
+fi
+
+# The provider's setting: exshade off PATH, its path in the settings.
+PATH_SAVED=$PATH
+PATH=$(echo "$PATH" | tr ':' '\n' | while read -r d; do
+	[ -x "$d/exshade" ] || printf '%s:' "$d"; done)
+PATH=${PATH%:}
+rc=0
+qp run exshade:shade -- INPUT="$S" OUTPUT="$WORK/nopath.tif" > "$WORK/qp.out" 2>&1 || rc=$?
+if [ "$rc" -ne 0 ] && grep -q 'exshade not found on PATH' "$WORK/qp.out"; then
+	ok "exshade off PATH, no setting: fails saying so"
+else
+	bad "exshade off PATH: status $rc:"; sed 's/^/    /' "$WORK/qp.out"
+fi
+printf '\n[Processing]\nConfiguration\\EXSHADE_PATH=%s\n' "$EXSHADE_REAL" >> "$QGIS_INI"
+if qp run exshade:shade -- INPUT="$S" OUTPUT="$WORK/setting.tif" > "$WORK/qp.out" 2>&1 &&
+	grep -qF "$EXSHADE_REAL" "$WORK/qp.out"; then
+	check "exshade off PATH, its path in Processing's settings: runs it" $SAME "$WORK/setting.tif" "$WORK/c1.tif"
+else
+	bad "the EXSHADE_PATH setting: not used:"; sed 's/^/    /' "$WORK/qp.out"
+fi
+PATH=$PATH_SAVED
+finish
