@@ -51,6 +51,7 @@ CLEANFILES = samples/radial-hill.tif
 EXTRA_DIST = COPYING README.md samples/README.md
 
 include tests/Makefile.inc
+include tests/recipe.mk
 include qgis/Makefile.inc
 include debian/Makefile.inc
 
