@@ -42,7 +42,9 @@ same() {
 	check "$name: exshade:$alg $qparams = exshade $cli, bit for bit" $SAME "$q" "$c"
 }
 
-S="$SAMPLES/radial-hill.tif"
+# a copy: QGIS may write statistics (.aux.xml) beside a layer it opens
+cp "$SAMPLES/radial-hill.tif" "$WORK/radial-hill.tif"
+S="$WORK/radial-hill.tif"
 same "sample, defaults" "$S" shade "" ""
 same "sample, lambert" "$S" shade "METHOD=lambert AZIMUTH=200 ALTITUDE=30" "-m lambert -az 200 -alt 30"
 same "sample, curvature (a left to exshade: 3)" "$S" shade "METHOD=curvature" "-m curvature"

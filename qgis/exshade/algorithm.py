@@ -88,7 +88,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             param = self._parameter(opts.BY_KEY[key], self.OVERRIDES.get(key, {}))
             self.addParameter(param)
         self.addParameter(QgsProcessingParameterRasterDestination(
-            self.OUTPUT, self.tr(self.DISPLAY_NAME)))
+            self.OUTPUT, self.tr('Output raster (shaded relief)')))
 
     def _parameter(self, o, over):
         default = over.get('default', o.default)
