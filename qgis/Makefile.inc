@@ -23,8 +23,8 @@ $(QGIS_ZIP): $(QGIS_ZIP_FILES)
 .PHONY: qgis-plugin
 CLEANFILES += $(QGIS_ZIP)
 
-QGIS_TESTS = tests/qgis_options.sh tests/qgis_provider.sh tests/qgis_cancel.sh
+QGIS_TESTS = tests/qgis_options.sh tests/qgis_runner.sh tests/qgis_provider.sh tests/qgis_cancel.sh
 TESTS += $(QGIS_TESTS)
 EXTRA_DIST += qgis/exshade/LICENSE $(QGIS_TESTS) qgis/tests/qgis-env.sh qgis/tests/samepixels.py \
-	qgis/tests/options_sync.py qgis/tests/cancel.py qgis/tests/screenshot.py
+	qgis/tests/options_sync.py qgis/tests/runner_test.py qgis/tests/cancel.py qgis/tests/screenshot.py
 EXTRA_DIST += qgis/Makefile.inc

@@ -31,7 +31,6 @@ from . import options as opts
 from . import runner
 from .executable import exshade_path
 
-HELP_URL = 'man:exshade(1)'
 
 
 class ExshadeAlgorithm(QgsProcessingAlgorithm):
@@ -170,6 +169,10 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
         layer = self.parameterAsRasterLayer(parameters, self.INPUT, context)
         if layer is None:
             raise QgsProcessingException(self.invalidRasterError(parameters, self.INPUT))
+        if layer.providerType() != 'gdal':
+            raise QgsProcessingException(
+                'exshade reads rasters through GDAL; {} is a {} layer: save '
+                'it as a GeoTIFF first'.format(layer.name(), layer.providerType()))
         output = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
         chosen = []
         for key in self.OPTION_KEYS:

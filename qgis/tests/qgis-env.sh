@@ -12,7 +12,7 @@ export HOME="$WORK/home" XDG_RUNTIME_DIR="$WORK/xdg" QT_QPA_PLATFORM=offscreen
 export XDG_CONFIG_HOME="$HOME/.config" XDG_DATA_HOME="$HOME/.local/share"
 mkdir -p "$HOME" "$XDG_RUNTIME_DIR" "$WORK/bin"
 chmod 700 "$XDG_RUNTIME_DIR"
-export QGIS_PLUGINPATH="$SRCDIR/qgis"
+export QGIS_PLUGINPATH="$SRCDIR/qgis" PYTHONDONTWRITEBYTECODE=1   # no __pycache__ in the source
 # The plugin runs "exshade" from PATH: the binary under test.
 ln -sf "$EXSHADE_REAL" "$WORK/bin/exshade"
 export PATH="$WORK/bin:$PATH"
