@@ -81,8 +81,8 @@ if [ -d "$SHARED_DATA" ]; then
 	same "n43, tint, soft light, alpha" "$N43" tint "TINT=$WORK/tint.txt BLEND=soft ALPHA=true" \
 		"--tint $WORK/tint.txt --blend soft -alpha"
 	same "Luxembourg (nodata), defaults" "$LUX" shade "" ""
-	same "Luxembourg, alpha, Float32, recursive" "$LUX" shade "ALPHA=1 OUTPUT_TYPE=Float32 SMOOTH=recursive" \
-		"-alpha -ot Float32 --smooth recursive"
+	same "Luxembourg, alpha, Float32, exact" "$LUX" shade "ALPHA=1 OUTPUT_TYPE=Float32 SMOOTH=exact" \
+		"-alpha -ot Float32 --smooth exact"
 	same "Luxembourg, two lights" "$LUX" colour2d "AZIMUTH=300 AZIMUTH2=30" "--colormap2d duotone -az 300 -az2 30"
 	same "Luxembourg, tint" "$LUX" tint "TINT=$WORK/tint.txt" "--tint $WORK/tint.txt"
 else

@@ -18,7 +18,7 @@ dialog, so its error message (and its limits) are the ones the user sees.
 # exshade's default where there is one.
 METHODS = ('exaggerated', 'toon', 'cosine', 'lambert', 'multidirectional',
            'combined', 'igor', 'curvature')
-SMOOTHINGS = ('pyramid', 'exact', 'recursive')
+SMOOTHINGS = ('pyramid', 'exact')
 OUTPUT_TYPES = ('Byte', 'UInt16', 'Float32')
 COLORMAPS = ('gray', 'gamma', 'gooch')
 COLORMAPS_2D = ('duotone', 'gray2d')
@@ -100,8 +100,7 @@ OPTIONS = [
            'How the smoothed normals are computed: pyramid (the default: a '
            'Gaussian pyramid, close to exact and faster), exact (the '
            'reference: the sampled Gaussian truncated at 4 sigma, slower for '
-           'wide scales) or recursive (Deriche\'s recursive Gaussian filter). '
-           'See Smoothing.', default='pyramid', choices=SMOOTHINGS,
+           'wide scales). See Smoothing.', default='pyramid', choices=SMOOTHINGS,
            advanced=True),
     Option('PRINCIPAL', '--principal', 'number',
            'Principal-direction light adjustment S (0: off)',
