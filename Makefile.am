@@ -2,11 +2,10 @@
 # sample generator, the tests and the benchmarks.
 ACLOCAL_AMFLAGS = -I m4
 
-# Inner loops are written to vectorise: ask for it at -O2 too, and let
-# sqrtf be an instruction (no errno) and selects be blends (exshade never
-# reads floating-point exception flags).
+# OPT_CFLAGS: the vectorisation and floating-point flags the compiler
+# accepts (configure.ac says why each).
 AM_CFLAGS = -std=c11 -Wall -Wextra -Wno-unused-parameter $(OPENMP_CFLAGS) \
-	-ftree-vectorize -fvect-cost-model=dynamic -fno-math-errno -fno-trapping-math \
+	$(OPT_CFLAGS) \
 	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
 AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src
 AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_FLAGS)
@@ -69,6 +68,44 @@ check-valgrind: all $(check_PROGRAMS)
 		EXSHADE=$(abs_top_srcdir)/tests/valgrind-exshade
 .PHONY: check-valgrind
 EXTRA_DIST += tests/valgrind-exshade tests/valgrind.supp tests/valgrind-features
+
+# ThreadSanitizer: `make check-tsan` builds exshade a second time, with
+# clang -fsanitize=thread and clang's OpenMP runtime (libomp, whose tool
+# interface lets TSan's OpenMP support, archer, see the barriers that
+# libgomp hides), into tests/tsan/, and runs the threaded CLI tests with it:
+# tiles and halos, -j, the read-ahead thread, the fall-back to exact, every
+# output format (GeoTIFF, COG, PNG, EXR, AAIGrid, pipes).  No target_clones
+# there (their resolvers run before TSan is set up): the clones are GCC-only
+# already (see the HOT macros).  Needs clang, libomp-14-dev and
+# libclang-rt-14-dev (Debian 12).
+TSAN_CC = clang
+TSAN_FLAGS = -g -O1 -fsanitize=thread -fopenmp -fno-omit-frame-pointer -std=c11 \
+	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src \
+	-fno-math-errno -fno-trapping-math -ffp-contract=off \
+	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
+TSAN_TESTS = tests/cli_threaded.sh tests/cli_tiles.sh tests/cli_georef.sh \
+	tests/cli_pipes.sh
+tests/tsan/exshade: $(libexshade_a_SOURCES) $(exshade_SOURCES)
+	@mkdir -p tests/tsan
+	$(AM_V_CC)$(TSAN_CC) $(TSAN_FLAGS) -o $@ \
+		$(addprefix $(srcdir)/,$(filter %.c,$(libexshade_a_SOURCES) $(exshade_SOURCES))) \
+		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
+check-tsan: all $(check_PROGRAMS) tests/tsan/exshade
+	@archer="$$($(TSAN_CC) -print-resource-dir)/../../libarcher.so"; \
+	test -f "$$archer" || { echo "check-tsan: $$archer not found (install libomp-14-dev)"; exit 1; }; \
+	echo "check-tsan: archer is $$archer"; \
+	ARCHER_OPTIONS=verbose=1 SRCDIR=$(abs_top_srcdir) ARCHER_LIB="$$archer" \
+		TSAN_EXSHADE=tests/tsan/exshade $(srcdir)/tests/tsan-exshade -q \
+		$(abs_top_builddir)/samples/radial-hill.tif tests/tsan/probe.tif > tests/tsan/probe.err 2>&1 \
+		&& grep -q 'Archer detected OpenMP application with TSan' tests/tsan/probe.err || \
+		{ echo "check-tsan: the probe run failed or archer was not loaded:"; \
+		  cat tests/tsan/probe.err; exit 1; }; \
+	$(MAKE) $(AM_MAKEFLAGS) check TESTS="$(TSAN_TESTS)" \
+		EXSHADE=$(abs_top_srcdir)/tests/tsan-exshade \
+		TSAN_EXSHADE=$(abs_top_builddir)/tests/tsan/exshade ARCHER_LIB="$$archer"
+.PHONY: check-tsan
+EXTRA_DIST += tests/tsan-exshade tests/tsan.supp
+CLEANFILES += tests/tsan/exshade tests/tsan/probe.tif tests/tsan/probe.err
 
 # Fuzzing (libFuzzer, clang): `make fuzz` builds the targets of tests/fuzz
 # with ASan and UBSan and runs each for FUZZ_SECONDS (seeds in

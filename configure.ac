@@ -33,6 +33,34 @@ AC_CHECK_HEADER([openexr.h], [],
 CPPFLAGS=$save_CPPFLAGS
 
 AC_OPENMP
+
+# EXSHADE_CFLAG(FLAG): append FLAG to OPT_CFLAGS if $CC accepts it.  A flag
+# one compiler lacks is then left out rather than failing the build (clang
+# has no -fvect-cost-model); -Werror because clang only warns on some
+# unknown -f options.
+AC_DEFUN([EXSHADE_CFLAG], [
+  AS_VAR_PUSHDEF([cache], [exshade_cv_cflag_$1])
+  AC_CACHE_CHECK([whether $CC accepts $1], [cache], [
+    save_CFLAGS=$CFLAGS
+    CFLAGS="$CFLAGS -Werror $1"
+    AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+      [AS_VAR_SET([cache], [yes])], [AS_VAR_SET([cache], [no])])
+    CFLAGS=$save_CFLAGS])
+  AS_VAR_IF([cache], [yes], [OPT_CFLAGS="$OPT_CFLAGS $1"])
+  AS_VAR_POPDEF([cache])
+])
+# Inner loops are written to vectorise: ask for it at -O2 too, and let
+# sqrtf be an instruction (no errno) and selects be blends (exshade never
+# reads floating-point exception flags).  No contraction into FMA: the
+# AVX2/AVX-512 clones must give the floats of the default one (GCC already
+# does this in ISO C mode; clang contracts within an expression unless told).
+OPT_CFLAGS=
+EXSHADE_CFLAG([-ftree-vectorize])
+EXSHADE_CFLAG([-fvect-cost-model=dynamic])
+EXSHADE_CFLAG([-fno-math-errno])
+EXSHADE_CFLAG([-fno-trapping-math])
+EXSHADE_CFLAG([-ffp-contract=off])
+AC_SUBST([OPT_CFLAGS])
 AC_CHECK_LIB([m], [sqrt])
 
 AC_ARG_ENABLE([asan],
@@ -54,6 +82,7 @@ AC_OUTPUT
 AC_MSG_NOTICE([
   exshade $PACKAGE_VERSION
   compiler:   $CC $CFLAGS
+  opt flags: $OPT_CFLAGS
   GDAL:       $GDAL_LIBS
   PROJ:       $PROJ_LIBS
   OpenEXR:    $OPENEXR_LIBS
