@@ -27,6 +27,7 @@
 #include "plan.h"
 #include "render.h"
 #include "spacing.h"
+#include "timing.h"
 
 /* OUTPUT may not be the INPUT file: it would be overwritten while read. */
 static int same_file(const char *a, const char *b)
@@ -505,8 +506,10 @@ static int run(const struct options *o)
 	remove_temp_on_signal(output_temp_path(out), output_stage_path(out));
 	output_blocks(out, &job.align_w, &job.align_h);
 	/* Tiles must all carry the weight channel if any cell is nodata. */
+	double t0 = timing_now();
 	if (job.method->multiscale && dem_may_have_holes(d, &job.holes) < 0)
 		goto fail;
+	timing_add(TIMING_READ, t0);
 	double steepest = 0;
 	job.steepest = &steepest;
 	/* Slopes past 100 (89.4 degrees) are no terrain: a spike or an
@@ -547,7 +550,9 @@ static int run(const struct options *o)
 		goto fail;
 	struct output *o2 = out;
 	out = NULL;
+	t0 = timing_now();
 	int rc = output_commit(o2);
+	timing_add(TIMING_WRITE, t0);
 	temp_path[0] = stage_path[0] = '\0';
 	if (rc < 0)
 		goto fail;
@@ -590,7 +595,14 @@ int main(int argc, char **argv)
 #endif
 	/* GDAL's block cache counts against the memory a user allows. */
 	GDALSetCacheMax64((GIntBig)(o.mem_limit / 8));
+	/* EXSHADE_TIMES: where the time went, on stderr at the end
+	 * (tests/bench/scale reads it). */
+	if (getenv("EXSHADE_TIMES"))
+		timing_start();
+	double t0 = timing_now();
 	int status = run(&o);
+	if (timing_on)
+		msg_times(timing_now() - t0);
 	opt_free(&o);
 	if (fclose(stdout) != 0 && status == EXIT_OK) {
 		msg_error("error writing to standard output");

@@ -5,6 +5,10 @@
 #include <cpl_error.h>
 
 #include "msg.h"
+#include "timing.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 static bool quiet;
 
@@ -45,6 +49,26 @@ static void gdal_handler(CPLErr level, CPLErrorNum num, const char *text)
 void msg_init(void)
 {
 	CPLSetErrorHandler(gdal_handler);
+}
+
+void msg_times(double wall)
+{
+	int threads = 1;
+#ifdef _OPENMP
+	threads = omp_get_max_threads();
+#endif
+	double sum = 0;
+	for (int i = 0; i < TIMING_STAGES; i++)
+		sum += timing_sum(i);
+	fputs("exshade: times (thread-seconds):", stderr);
+	for (int i = 0; i < TIMING_STAGES; i++)
+		fprintf(stderr, " %s %.3f (%.1f %%)%s", timing_name(i), timing_sum(i),
+		        sum > 0 ? 100 * timing_sum(i) / sum : 0.0,
+		        i + 1 < TIMING_STAGES ? "," : ";");
+	/* The rest: set-up, idle threads while one writes, and what overlaps
+	 * (the read-ahead) taken off. */
+	fprintf(stderr, " %.3f s wall on %d threads, %.3f thread-seconds "
+	        "not in a stage\n", wall, threads, wall * threads - sum);
 }
 
 void msg_set_quiet(bool q)

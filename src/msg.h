@@ -17,6 +17,8 @@ void msg_set_quiet(bool quiet);
 void msg_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void msg_warning(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* GDAL-style "0...10...20..." progress on stderr; a GDALProgressFunc. */
+/* The stage sums of timing.h, as one line, for a run of WALL seconds. */
+void msg_times(double wall);
 int msg_progress(double done, const char *text, void *data);
 
 #endif

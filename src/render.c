@@ -19,6 +19,7 @@
 #include "plan.h"
 #include "principal.h"
 #include "render.h"
+#include "timing.h"
 
 /* One region being rendered. */
 struct region {
@@ -158,7 +159,10 @@ static int region_read(struct region *r)
 	int x1 = g->x0 + g->w < g->raster_w ? g->x0 + g->w + 1 : g->raster_w;
 	int y1 = g->y0 + g->h < g->raster_h ? g->y0 + g->h + 1 : g->raster_h;
 	float *dst = r->hz + (size_t)(y0 - g->y0 + 1) * stride + (x0 - g->x0 + 1);
-	return read_heights(r->job, x0, y0, x1 - x0, y1 - y0, dst, stride);
+	double t0 = timing_now();
+	int rc = read_heights(r->job, x0, y0, x1 - x0, y1 - y0, dst, stride);
+	timing_add(TIMING_READ, t0);
+	return rc;
 }
 
 /* Padded row for region row Y (-1..h): real neighbours inside the
@@ -260,7 +264,10 @@ static int region_single(struct region *r, int cx, int cy, int cw, int ch,
 	if (pl.z >= 0)
 		copy_heights(r, cx, cy, cw, ch, band + pl.z * bplane, bstride);
 	for (int y = 0; y < ch; y++) {
+		double t0 = timing_now();
 		slopes_row(r, &s, cy + y);
+		timing_add(TIMING_GRADIENT, t0);
+		t0 = timing_now();
 		for (int l = 0; l < pl.lights; l++) {
 			float *o = band + l * bplane + (size_t)y * bstride;
 			const struct shade_params *sp = light(j, l);
@@ -272,6 +279,7 @@ static int region_single(struct region *r, int cx, int cy, int cw, int ch,
 				       : (float)j->method->pixel(zx, zy, sp);
 			}
 		}
+		timing_add(TIMING_SHADE, t0);
 		if ((y % 256 == 255) && report(pr, (y + 1.0) / ch) < 0) {
 			slopes_close(&s);
 			return -1;
@@ -298,6 +306,7 @@ static int base_field(struct region *r, struct field *base)
 #pragma omp parallel reduction(max : steepest)
 	{
 		struct slopes s;
+		double t0 = timing_now();
 		int ok_s = slopes_open(&s, w) == 0;
 		if (!ok_s) {
 #pragma omp atomic write
@@ -326,6 +335,7 @@ static int base_field(struct region *r, struct field *base)
 		}
 		if (ok_s)
 			slopes_close(&s);
+		timing_add(TIMING_GRADIENT, t0);
 	}
 	r->steepest = fmax(r->steepest, steepest);
 	return failed ? -1 : 0;
@@ -587,9 +597,12 @@ static int coarse_rows(const struct shading *sh, void *state,
 			size_t off = (size_t)y * sh->w + sh->cx;
 			struct field ni = field_at(prev, off);
 			const struct field *a = &ni;
+			double smooth = 0, t0 = timing_now(), t1;
 			for (int i = f; i <= b; i++) {
 				struct field *c = &r[(i - f) & 1];
+				t1 = timing_now();
 				sm->row(reader, i, y, c->p, c->q, c->w);
+				smooth += timing_now() - t1;
 				for (int l = 0; l < sh->pl.lights && shaded[i]; l++) {
 					m->detail(a, c, i - 1, 0, cw, light(job, l),
 					          band_dest(sh, l, i - 1, y));
@@ -601,6 +614,9 @@ static int coarse_rows(const struct shading *sh, void *state,
 #pragma omp atomic write
 				failed = 1;
 			}
+			/* the row's time: its upsampling, and the rest shading */
+			timing_add(TIMING_SHADE, t0 + smooth);
+			timing_add_seconds(TIMING_SMOOTH, smooth);
 		}
 		free(rows);
 		if (reader)
@@ -644,9 +660,12 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	      !(sh.norm = mem_calloc(sizeof(float) * (size_t)cw * ch)))) ||
 	    !(state = sm->start(g, sigma, b)))
 		goto cleanup;
-	if (base_field(r, &base) < 0 || (reuse && sm->prepare(state, &base) < 0) ||
-	    report(pr, done) < 0)
+	if (base_field(r, &base) < 0)
 		goto cleanup;
+	double t0 = timing_now();
+	if ((reuse && sm->prepare(state, &base) < 0) || report(pr, done) < 0)
+		goto cleanup;
+	timing_add_team(TIMING_SMOOTH, t0);
 	/* The sums start at 0, and so do the layers: a band that is not
 	 * shaded (no weight, or none on this tile) is a layer of zeros. */
 	for (int k = 0; k < pl.lights; k++)
@@ -683,9 +702,12 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		/* From PREV when it is n_{i-1}; else from BASE, with no blur
 		 * behind it (as for the first scale). */
 		double sp = i == 1 || !have_prev ? 0.0 : sigma[i - 1];
+		t0 = timing_now();
 		if (sm->scale(state, &base, have_prev ? prev : &base, sp, sigma[i],
 		              &core, cur) < 0)
 			goto cleanup;
+		timing_add_team(TIMING_SMOOTH, t0);
+		t0 = timing_now();
 		/* Shading is needed only where the tile keeps its pixels. */
 		bool lit = job->principal > 0 && m->detail_lit;
 		for (int l = 0; l < pl.lights && have_prev && band_shaded(&sh, i - 1);
@@ -711,6 +733,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			error_set("out of memory");
 			goto cleanup;
 		}
+		timing_add_team(TIMING_SHADE, t0);
 		struct field *next = prev == &base && !reuse ? spare
 		                                            : (struct field *)prev;
 		prev = cur;
@@ -724,9 +747,11 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	if (first <= b) {
 		/* The coarse scales, kept, then shaded row by row with the
 		 * finish. */
+		t0 = timing_now();
 		for (int i = first; i <= b; i++)
 			if (sm->keep(state, &base, i, sigma[i], &core) < 0)
 				goto cleanup;
+		timing_add_team(TIMING_SMOOTH, t0);
 		if (coarse_rows(&sh, state, prev, first) < 0)
 			goto cleanup;
 		for (int i = first; i <= b; i++)
@@ -734,6 +759,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		if (report(pr, done) < 0)
 			goto cleanup;
 	} else {
+		t0 = timing_now();
 #pragma omp parallel for schedule(static)
 		for (int y = cy; y < cy + ch; y++) {
 			struct field nb = field_at(prev, (size_t)y * w + cx);
@@ -746,6 +772,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			error_set("out of memory");
 			goto cleanup;
 		}
+		timing_add_team(TIMING_SHADE, t0);
 	}
 	rc = 0;
 cleanup:
@@ -921,16 +948,20 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 					*job->steepest = r.steepest;
 				goto cleanup;
 			}
+			double t0 = timing_now();
 			if (j.block_sink && j.block_sink(data, cx0 - wx, cy0 - wy, cw, ch,
 			                                 band, bw, bplane) < 0)
 				goto cleanup;
+			timing_add(TIMING_WRITE, t0);
 			pr.tile++;
 			if (report(&pr, 0) < 0)
 				goto cleanup;
 		}
+		double t0 = timing_now();
 		for (int y = 0; y < ch && !j.block_sink; y++)
 			if (sink(data, cy0 - wy + y, band + (size_t)y * ww, bplane) < 0)
 				goto cleanup;
+		timing_add(TIMING_WRITE, t0);
 	}
 	rc = 0;
 	if (job->steepest)
