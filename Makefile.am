@@ -58,7 +58,7 @@ bench: all $(check_PROGRAMS)
 	$(srcdir)/tests/bench/scale
 	$(srcdir)/tests/bench/effects
 .PHONY: bench
-EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
+EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects tests/bench/targets \
 	doc/pictures.sh
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about

@@ -10,6 +10,9 @@
 #include <cpl_error.h>
 #include <cpl_string.h>
 #include <cpl_vsi.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "exr.h"
 #include "exshade.h"
@@ -157,6 +160,25 @@ static char **colour_options(const struct output *o, const char *drv,
 /* GeoTIFF is written tiled (256 x 256) unless the user chose a layout,
  * so that each tile of the render completes whole blocks and no band of
  * rows as wide as the raster is held. */
+/* NUM_THREADS for a driver that takes it (GTiff, COG): compression on
+ * as many threads as the render, unless -co gives it.  Lossless codecs
+ * on threads encode each block as one thread would: the same values. */
+static char **threads_option(GDALDriverH drv, char **opts)
+{
+	const char *list = GDALGetMetadataItem(drv, GDAL_DMD_CREATIONOPTIONLIST,
+	                                       NULL);
+	if (!list || !strstr(list, "NUM_THREADS") ||
+	    CSLFetchNameValue(opts, "NUM_THREADS"))
+		return opts;
+	int threads = 1;
+#ifdef _OPENMP
+	threads = omp_get_max_threads();
+#endif
+	return threads > 1 ? CSLSetNameValue(opts, "NUM_THREADS",
+	                                     CPLSPrintf("%d", threads))
+	                   : opts;
+}
+
 static char **creation_options(const struct output *o)
 {
 	char **opts = CSLDuplicate(o->spec.options);
@@ -165,7 +187,7 @@ static char **creation_options(const struct output *o)
 	output_layout(o->spec.format, o->spec.options, o->to_stdout, &bw, &bh);
 	if (EQUAL(drv, "GTiff") && bw > 0 && !CSLFetchNameValue(opts, "TILED"))
 		opts = CSLSetNameValue(opts, "TILED", "YES");
-	return colour_options(o, drv, opts);
+	return colour_options(o, drv, threads_option(o->driver, opts));
 }
 
 void output_layout(const char *format, char **options, bool to_stdout,
@@ -607,6 +629,7 @@ int output_commit(struct output *o)
 		if (o->to_stdout && EQUAL(GDALGetDriverShortName(o->driver), "GTiff") &&
 		    !CSLFetchNameValue(opts, "STREAMABLE_OUTPUT"))
 			opts = CSLSetNameValue(opts, "STREAMABLE_OUTPUT", "YES");
+		opts = threads_option(o->driver, opts);
 		/* The stage's last blocks, before it is read. */
 		GDALFlushCache(o->ds);
 		bool staged = CPLGetLastErrorType() < CE_Failure;

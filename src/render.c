@@ -271,6 +271,10 @@ static int region_single(struct region *r, int cx, int cy, int cw, int ch,
 		for (int l = 0; l < pl.lights; l++) {
 			float *o = band + l * bplane + (size_t)y * bstride;
 			const struct shade_params *sp = light(j, l);
+			if (j->method->pixel_row) {
+				j->method->pixel_row(s.zx + cx, s.zy + cx, cw, sp, o);
+				continue;
+			}
 			for (int x = 0; x < cw; x++) {
 				double zx = s.zx[cx + x], zy = s.zy[cx + x];
 				o[x] = isnan(zx) ? NAN

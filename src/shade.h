@@ -23,6 +23,10 @@ struct shade_method {
 	bool multiscale;          /* needs the smoothed normals n_1..n_b */
 	/* Single-scale methods: c in [0,1] from the finest slopes. */
 	double (*pixel)(double zx, double zy, const struct shade_params *p);
+	/* Optionally the same for a row: OUT[x] = pixel(ZX[x], ZY[x]), NaN
+	 * where ZX[x] is NaN (nodata), the same floats, vectorised. */
+	void (*pixel_row)(const double *zx, const double *zy, int w,
+	                  const struct shade_params *p, float *out);
 	/* Or from HL alone, the mean curvature per cell of
 	 * normals_mean_curvature(). */
 	double (*curved)(double hl, const struct shade_params *p);

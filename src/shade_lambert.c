@@ -1,6 +1,8 @@
 /* shade_lambert.c - gdaldem hillshade (Horn): c = max(0, n0 . l). */
 #include <math.h>
+#include <stdint.h>
 
+#include "output.h"
 #include "shade.h"
 
 static double lambert_pixel(double zx, double zy, const struct shade_params *p)
@@ -10,8 +12,53 @@ static double lambert_pixel(double zx, double zy, const struct shade_params *p)
 	return shade_gdaldem_c(1.0 + 254.0 * fmax(0.0, shade_n0_dot_l(zx, zy, p->l)));
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HOT __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define HOT
+#endif
+
+/* lambert_pixel for a row, in blocks: the first pass is shade_gdaldem_c's
+ * first guess, branch-free so that it vectorises, with the same double
+ * operations in the same order (so the same floats); the cells whose
+ * guess encodes to another Byte than gdaldem's (V within about 1e-5 of a
+ * half level, a few a row) are made again by lambert_pixel itself.
+ * fmax(0, d) is d > 0 ? d : 0 here: both give 0 for NaN (a slope of inf)
+ * and 1 + 254 * 0 either way for -0. */
+HOT static void lambert_row(const double *zx, const double *zy, int w,
+                            const struct shade_params *p, float *out)
+{
+	const double l0 = p->l[0], l1 = p->l[1], l2 = p->l[2];
+	enum { BLOCK = 256 };
+	uint8_t redo[BLOCK];
+	for (int x0 = 0; x0 < w; x0 += BLOCK) {
+		int n = w - x0 < BLOCK ? w - x0 : BLOCK;
+		const double *ax = zx + x0, *ay = zy + x0;
+		float *o = out + x0;
+		int any = 0;
+		for (int x = 0; x < n; x++) {
+			double gx = ax[x], gy = ay[x];
+			double d = (l2 - gx * l0 - gy * l1) / sqrt(1.0 + gx * gx + gy * gy);
+			double v = 1.0 + 254.0 * (d > 0.0 ? d : 0.0);
+			float vf = (float)v;
+			int b = vf < 1.5f ? 1 : vf >= 254.5f ? 255 : (int)(vf + 0.5f);
+			double t = (v - 1.0) / 254.0;
+			float c = (float)(t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t);
+			int got = 1 + (int)(254.0f * c + 0.5f);
+			int nodata = gx != gx;
+			redo[x] = (uint8_t)(got != b && !nodata);
+			any |= got != b && !nodata;
+			o[x] = nodata ? NAN : c;
+		}
+		for (int x = 0; any && x < n; x++)
+			if (redo[x])
+				o[x] = (float)lambert_pixel(ax[x], ay[x], p);
+	}
+}
+
 const struct shade_method shade_lambert = {
 	.name = "lambert",
 	.summary = "Lambertian hillshade, max(0, n.l), as gdaldem hillshade",
 	.pixel = lambert_pixel,
+	.pixel_row = lambert_row,
 };

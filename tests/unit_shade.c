@@ -535,6 +535,68 @@ static void case_exaggerated_terms(void)
 	         "0.651682, clamped to [0, 1]");
 }
 
+/* Row kernels (pixel_row) give pixel()'s floats bit for bit: random
+ * slopes, slopes whose value sits on a half level (where the float guess
+ * is moved), flat, vertical (inf), nodata (NaN), for several lights. */
+static void case_pixel_rows(void)
+{
+	CASE_BEGIN();
+	enum { N = 4099 };
+	static double zx[N], zy[N];
+	static float row[N];
+	int checked = 0, differ = 0;
+	srand(15);
+	for (int m = 0; shade_methods[m]; m++) {
+		const struct shade_method *sm = shade_methods[m];
+		if (!sm->pixel_row)
+			continue;
+		for (int li = 0; li < 3; li++) {
+			struct shade_params p = { .b = 0 };
+			shade_light(315.0 - 100 * li, 45.0 - 15 * li, p.l);
+			for (int x = 0; x < N; x++) {
+				zx[x] = (rand() / (double)RAND_MAX - 0.5) * (x % 7 ? 2 : 40);
+				zy[x] = (rand() / (double)RAND_MAX - 0.5) * (x % 5 ? 2 : 40);
+			}
+			/* slopes along x whose V = 1 + 254 n0.l sits on a half level
+			 * (where the first float guess can encode to the other Byte):
+			 * n0.l falls from its peak at t = -l0/l2 as t moves away from
+			 * it on the side of l0's sign; bisection on that side */
+			double t0 = -p.l[0] / p.l[2], dir = p.l[0] > 0 ? 1 : -1;
+			for (int x = 0; x < 400; x++) {
+				/* within about 4e-6 of the half level, either side */
+				double off = ((x * 7919) % 2000 - 1000) * 4e-9;
+				double want = (0.5 + (x % 254) + off) / 254.0, lo = 0, hi = 1e3;
+				for (int it = 0; it < 200; it++) {
+					double m = 0.5 * (lo + hi), t = t0 + dir * m;
+					double d = (p.l[2] - t * p.l[0]) / sqrt(1.0 + t * t);
+					if (d > want)
+						lo = m;
+					else
+						hi = m;
+				}
+				zx[x] = t0 + dir * 0.5 * (lo + hi);
+				zy[x] = 0;
+			}
+			zx[400] = zy[400] = 0;
+			zx[401] = NAN;
+			zx[402] = INFINITY;
+			zy[403] = -INFINITY;
+			sm->pixel_row(zx, zy, N, &p, row);
+			for (int x = 0; x < N; x++) {
+				float want = isnan(zx[x]) ? NAN : (float)sm->pixel(zx[x], zy[x], &p);
+				checked++;
+				if (memcmp(&want, &row[x], sizeof want) != 0 &&
+				    !(isnan(want) && isnan(row[x])))
+					differ++;
+			}
+		}
+	}
+	CHECK_NEAR(differ, 0, 0);
+	CHECK_NEAR(checked > 0, 1, 0);
+	CASE_END("pixel_row = pixel bit for bit (%d cells: random, on half "
+	         "levels, flat, inf, NaN)", checked);
+}
+
 int main(void)
 {
 	case_light();
@@ -546,5 +608,6 @@ int main(void)
 	case_kernel();
 	case_reflect();
 	case_blur();
+	case_pixel_rows();
 	return unit_exit();
 }
