@@ -1,6 +1,7 @@
 /* explain.c - what a run will do, on stdout, without doing it. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "explain.h"
 #include "plan.h"
@@ -35,6 +36,48 @@ static const char *spacing_how(const struct spacing *sp, char *buf, size_t n)
 		break;
 	}
 	return buf;
+}
+
+/* Each band's width on the ground and in pixels along x and y (3b): at
+ * the first, centre and last rows where they differ by row. */
+static void explain_widths(const struct spacing *sp,
+                           const struct render_job *job)
+{
+	int h = sp->height, rows[3] = { 0, h / 2, h - 1 }, nr = 3;
+	bool by_row = sp->kind == SPACING_GEOGRAPHIC && h > 1;
+	const char *unit = sp->kind == SPACING_SCALE || sp->kind == SPACING_NONE
+	                       ? "u" : "m";
+	printf("widths     round on the ground: a pixel of sigma(px) is %.6g %s "
+	       "(the finer direction of the centre row)%s\n", sp->ref,
+	       strcmp(unit, "m") == 0 ? "m" : "height units",
+	       by_row ? "; x and y in pixels at the first, centre and last row"
+	              : "");
+	if (!by_row) {
+		rows[0] = h / 2;
+		nr = 1;
+	}
+	printf("  band  sigma(%s)   ", unit);
+	for (int k = 0; k < nr; k++)
+		printf(by_row ? " x px (row %d)  y px (row %d)" : "      x px       y px",
+		       rows[k], rows[k]);
+	printf("\n");
+	for (int i = 0; i <= job->shade.b; i++) {
+		double s = plan_sigma(i, job->sigma1);
+		printf("  %4d  %10.4g", i, s * sp->ref);
+		for (int k = 0; k < nr; k++) {
+			int r = rows[k];
+			printf("  %11.4f  %11.4f", s * sp->fx[r], s * sp->fy[r]);
+		}
+		printf("\n");
+	}
+	for (int k = 0; k < nr; k++)
+		if (sp->fx[rows[k]] < sp->ref / sp->dx[rows[k]] ||
+		    sp->fy[rows[k]] < sp->ref / sp->dy[rows[k]]) {
+			printf("  (pixels more than %g times taller than wide: x at "
+			       "most %g times y, in pixels)\n", SPACING_ROUND_CAP,
+			       SPACING_ROUND_CAP);
+			break;
+		}
 }
 
 void explain_print(const struct options *o, const struct dem *d,
@@ -81,6 +124,7 @@ void explain_print(const struct options *o, const struct dem *d,
 			       plan_sigma(i, job->sigma1), p->k[i],
 			       i < p->b ? "detail c_i (n_i lit by n_{i+1})"
 			                : "base coat n_b . l");
+		explain_widths(sp, job);
 		printf("  scale  smoothed how\n");
 		for (int i = 1; i <= p->b; i++) {
 			if (!render_scale_needed(p, i)) {
@@ -88,9 +132,14 @@ void explain_print(const struct options *o, const struct dem *d,
 				       i);
 				continue;
 			}
+			struct ground gr;
+			if (job->ground)
+				gr = *job->ground;
+			else
+				ground_init(&gr, d->width, d->height, NULL, NULL);
 			if (job->smooth->describe)
-				job->smooth->describe(plan_sigma(i, job->sigma1), d->width,
-				                      d->height, buf, sizeof buf);
+				job->smooth->describe(plan_sigma(i, job->sigma1), &gr, buf,
+				                      sizeof buf);
 			else
 				snprintf(buf, sizeof buf, "%s", job->smooth->name);
 			printf("  %5d  %s\n", i, buf);

@@ -186,3 +186,108 @@ int gauss_blur(const float *in, float *out, const struct grid *g,
 	}
 	return 0;
 }
+
+/* A kernel per row, made once for the rows that share a width. */
+static int row_kernel(double sigma, int n, double *have, struct gauss *k)
+{
+	if (k->k && *have == sigma)
+		return 0;
+	gauss_free(k);
+	*have = sigma;
+	return gauss_make(sigma, n, k);
+}
+
+/* Column J (region index) of the y pass of one output row: the sum over
+ * the row's kernel of the reflected, clamped rows, for a column outside
+ * the span the row pass made (a reflection far past it: rare). */
+static float column_y(const float *in, const struct grid *g, int y, int j,
+                      const struct gauss *ky)
+{
+	float a = 0;
+	for (int t = -ky->r; t <= ky->r; t++)
+		a += ky->k[ky->r + t] *
+		     in[(size_t)grid_index(y + t, g->y0, g->h, g->raster_h) * g->w + j];
+	return a;
+}
+
+int gauss_blur_rows(const float *in, float *out, const struct grid *g,
+                    const struct rect *need, const double *sx,
+                    const double *sy)
+{
+	int failed = 0, w = g->w, h = g->h;
+	struct rect all = { 0, 0, w, h };
+	const struct rect *n = need ? need : &all;
+	int xa = n->x0, nw = n->x1 - n->x0;
+	if (nw <= 0 || n->y1 <= n->y0)
+		return 0;
+#pragma omp parallel
+	{
+		struct gauss kx = { 0 }, ky = { 0 };
+		double hx = -1, hy = -1;
+		float *span = NULL, *pad = NULL;
+		const float **rows = NULL;
+		int cap = -1;
+		span = malloc(sizeof(float) * (size_t)w);
+		if (!span) {
+#pragma omp atomic write
+			failed = 1;
+		}
+#pragma omp for schedule(static)
+		for (int y = n->y0; y < n->y1; y++) {
+			if (!span)
+				continue;
+			if (row_kernel(sx[y], g->raster_w, &hx, &kx) < 0 ||
+			    row_kernel(sy[y], g->raster_h, &hy, &ky) < 0) {
+#pragma omp atomic write
+				failed = 1;
+				continue;
+			}
+			int r = ky.r, rx = kx.r;
+			if (r > cap || !pad) {
+				free(rows);
+				free(pad);
+				cap = r > cap ? r : cap;
+				rows = malloc(sizeof(float *) * (size_t)(2 * cap + 1));
+				pad = NULL;
+			}
+			float *np = realloc(pad, sizeof(float) * (size_t)(nw + 2 * rx));
+			if (!rows || !np) {
+#pragma omp atomic write
+				failed = 1;
+				continue;
+			}
+			pad = np;
+			/* y first (3b: the rows around Y with Y's kernel), over the
+			 * columns the x pass reads that lie in the region ... */
+			int lo = xa - rx, hi = xa + nw + rx;
+			int ia = lo < 0 ? 0 : lo, ib = hi > w ? w : hi;
+			for (int k = 0; k <= 2 * r; k++)
+				rows[k] = in + (size_t)grid_index(y + k - r, g->y0, h,
+				                                  g->raster_h) * w + ia;
+			convolve_rows(rows, span + ia, ib - ia, ky.k, r);
+			/* ... then that one row along x, with Y's kernel. */
+			memcpy(pad + (ia - lo), span + ia, sizeof(float) * (size_t)(ib - ia));
+			for (int i = lo; i < ia; i++) {
+				int j = grid_index(i, g->x0, w, g->raster_w);
+				pad[i - lo] = j >= ia && j < ib ? span[j]
+				                                : column_y(in, g, y, j, &ky);
+			}
+			for (int i = ib; i < hi; i++) {
+				int j = grid_index(i, g->x0, w, g->raster_w);
+				pad[i - lo] = j >= ia && j < ib ? span[j]
+				                                : column_y(in, g, y, j, &ky);
+			}
+			convolve_row(pad + rx, out + (size_t)y * w + xa, nw, kx.k, rx);
+		}
+		gauss_free(&kx);
+		gauss_free(&ky);
+		free(span);
+		free(pad);
+		free(rows);
+	}
+	if (failed) {
+		error_set("out of memory");
+		return -1;
+	}
+	return 0;
+}

@@ -41,4 +41,12 @@ int gauss_blur(const float *in, float *out, const struct grid *g,
                const struct rect *need, const struct gauss *kx,
                const struct gauss *ky);
 
+/* OUT = IN blurred round on the ground (method.md 3b): each region row Y
+ * within NEED (NULL: all) by the Gaussian of SY[Y] pixels along y (the
+ * rows around it), then that row by the one of SX[Y] pixels along x;
+ * borders as gauss_blur.  SX, SY: one width per region row. */
+int gauss_blur_rows(const float *in, float *out, const struct grid *g,
+                    const struct rect *need, const double *sx,
+                    const double *sy);
+
 #endif

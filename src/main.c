@@ -212,9 +212,28 @@ static int window(const struct options *o, const struct dem *d, int win[4])
 	return 0;
 }
 
+/* The smoothing's ground (method.md 3b): the widths round on the
+ * ground, from the whole raster's spacing, and sigma1 in pixels of its
+ * reference spacing (--sigma in ground units divided by it). */
+static int make_ground(const struct options *o, const struct dem *d,
+                       const struct spacing *sp, struct ground *gr,
+                       double *sigma1)
+{
+	ground_init(gr, d->width, d->height, sp->fx, sp->fy);
+	*sigma1 = o->sigma_unit > 0 ? o->sigma * o->sigma_unit / sp->ref
+	                            : o->sigma;
+	if (!(*sigma1 > 0 && *sigma1 <= 1e6)) {
+		error_set("--sigma %g%s is %g pixels of %g m: out of range "
+		          "(greater than 0, at most 1e6 pixels)", o->sigma,
+		          o->sigma_suffix, *sigma1, sp->ref);
+		return -1;
+	}
+	return 0;
+}
+
 static void make_job(const struct options *o, struct dem *d,
-                     const struct spacing *sp, const int win[4],
-                     struct render_job *job)
+                     const struct spacing *sp, const struct ground *gr,
+                     double sigma1, const int win[4], struct render_job *job)
 {
 	memset(job, 0, sizeof *job);
 	job->w = d->width;
@@ -224,7 +243,8 @@ static void make_job(const struct options *o, struct dem *d,
 	job->zfactor = o->zfactor;
 	job->method = shade_find(o->method);
 	job->smooth = smooth_find(o->smooth);
-	job->sigma1 = o->sigma;
+	job->sigma1 = sigma1;
+	job->ground = ground_square(gr) ? NULL : gr;
 	job->read = reader;
 	job->read_data = d;
 	job->wx0 = win[0];
@@ -243,9 +263,14 @@ static void make_job(const struct options *o, struct dem *d,
 	shade_light(o->azimuth, o->altitude, p->l);
 	p->a = o->exaggeration;
 	p->eps = 1e-3;
+	/* The default b from the raster's ground size, in reference pixels
+	 * (exactly W and H where the centre row's pixels are square). */
+	int rc = d->height / 2;
 	p->b = o->scales ? o->scales
-	                 : plan_default_scales(d->width, d->height, o->sigma);
-	plan_weights(p->b, o->sigma, o->power, o->contrast, p->k);
+	                 : plan_default_scales(d->width * (sp->dx[rc] / sp->ref),
+	                                       d->height * (sp->dy[rc] / sp->ref),
+	                                       sigma1);
+	plan_weights(p->b, sigma1, o->power, o->contrast, p->k);
 	job->lights = o->colormap2d ? 2 : 1;
 	job->shade2 = job->shade;
 	shade_light(o->azimuth2, o->altitude, job->shade2.l);
@@ -443,7 +468,11 @@ static int run(const struct options *o)
 	if (sp->kind == SPACING_NONE)
 		msg_warning("%s has no CRS: pixel units are taken as height units "
 		            "(give -s to set the scale)", o->input);
-	make_job(o, d, sp, win, &job);
+	struct ground ground;
+	double sigma1;
+	if (make_ground(o, d, sp, &ground, &sigma1) < 0)
+		goto fail;
+	make_job(o, d, sp, &ground, sigma1, win, &job);
 	struct attention attention;
 	if (o->has_focus) {
 		make_attention(o, d, sp, &attention);

@@ -61,8 +61,9 @@ static const struct opt_entry table[] = {
 	{ NULL, "-n, --scales", "N",
 	  "number of smoothing scales b, 1..16 (default: from the raster size)",
 	  { "scales" }, O_SCALES },
-	{ NULL, "--sigma", "PX",
-	  "finest smoothing width sigma1 in pixels (default 1)",
+	{ NULL, "--sigma", "W",
+	  "finest smoothing width sigma1: a ground width (30m, 1.5km, 100ft) "
+	  "or pixels of the finer direction of the centre row (default 1)",
 	  { "sigma" }, O_SIGMA },
 	{ NULL, "-p, --power", "P",
 	  "band weights k_i proportional to sigma_i^P, -10..10 (default -0.5)",
@@ -301,6 +302,34 @@ static int positive(const char *option, const char *text, double hi,
 	return 0;
 }
 
+/* --sigma: a bare number (pixels of the reference spacing), or a ground
+ * width with its unit: m, km, ft (method.md 3b). */
+static int opt_sigma(const char *arg, struct options *o)
+{
+	static const struct { const char *suffix; double metres; } units[] = {
+		{ "km", 1000.0 }, { "ft", 0.3048 }, { "m", 1.0 },
+	};
+	size_t n = strlen(arg);
+	o->sigma_unit = 0;
+	o->sigma_suffix = "";
+	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
+		size_t k = strlen(units[i].suffix);
+		if (n > k && strcmp(arg + n - k, units[i].suffix) == 0) {
+			char num[64];
+			if (n - k >= sizeof num) {
+				error_set("--sigma: '%s' is not a number", arg);
+				return -1;
+			}
+			memcpy(num, arg, n - k);
+			num[n - k] = '\0';
+			o->sigma_unit = units[i].metres;
+			o->sigma_suffix = units[i].suffix;
+			return positive("--sigma", num, 1e12, &o->sigma);
+		}
+	}
+	return positive("--sigma", arg, 1e6, &o->sigma);
+}
+
 static int take(int id, const char *arg, struct options *o)
 {
 	switch (id) {
@@ -335,7 +364,7 @@ static int take(int id, const char *arg, struct options *o)
 	case O_SCALES:
 		return opt_integer("-n", arg, 1, XS_MAX_SCALES, &o->scales);
 	case O_SIGMA:
-		return positive("--sigma", arg, 1e6, &o->sigma);
+		return opt_sigma(arg, o);
 	case O_POWER:
 		return opt_number("-p", arg, -10, 10, &o->power);
 	case O_CONTRAST:
@@ -492,6 +521,7 @@ static void defaults(struct options *o)
 	o->zfactor = 1;
 	o->exaggeration = 30;
 	o->sigma = 1;
+	o->sigma_suffix = "";
 	o->power = -0.5;
 	o->contrast = 1;
 	o->band = 1;

@@ -15,6 +15,8 @@ struct options {
 	bool has_exaggeration;
 	int scales;                 /* b; 0: from the raster size */
 	double sigma, power, contrast;
+	double sigma_unit;          /* --sigma's metres per unit; 0: pixels */
+	const char *sigma_suffix;   /* as given: "", "m", "km" or "ft" */
 	int band;
 	/* colour */
 	double azimuth2;            /* the second light (2D colour maps) */

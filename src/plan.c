@@ -3,7 +3,7 @@
 
 #include "plan.h"
 
-int plan_default_scales(int w, int h, double sigma1)
+int plan_default_scales(double w, double h, double sigma1)
 {
 	double side = w < h ? w : h;
 	/* sigma_b = sigma1 2^((b-1)/2) = side / 16 */

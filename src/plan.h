@@ -4,8 +4,9 @@
 
 #include "exshade.h"
 
-/* b for a W x H raster: sigma_b about 1/16 of the smaller side, 2..13. */
-int plan_default_scales(int w, int h, double sigma1);
+/* b for a raster W x H pixels of the reference spacing on the ground
+ * (method.md 3b): sigma_b about 1/16 of the smaller side, 2..13. */
+int plan_default_scales(double w, double h, double sigma1);
 
 /* sigma_i = sigma1 * 2^((i-1)/2) for i >= 1, sigma_0 = sigma1 / sqrt 2. */
 double plan_sigma(int i, double sigma1);

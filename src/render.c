@@ -236,7 +236,7 @@ static int region_open(struct region *r, const struct render_job *job,
 	memset(r, 0, sizeof *r);
 	r->job = job;
 	r->holes = holes;
-	r->g = (struct grid){ t->rw, t->rh, 0, 0, job->w, job->h };
+	r->g = (struct grid){ t->rw, t->rh, 0, 0, job->w, job->h, job->ground };
 	size_t pw = (size_t)t->rw + 2;
 	r->hz = mem_alloc(sizeof(float) * pw * ((size_t)t->rh + 2));
 	return r->hz ? 0 : -1;
@@ -406,6 +406,16 @@ bool render_scale_needed(const struct shade_params *p, int i)
 	return p->k[i - 1] != 0 || p->k[i] != 0;
 }
 
+/* The job's ground (method.md 3b), square when it has none. */
+static struct ground ground_of(const struct render_job *job)
+{
+	struct ground gr;
+	if (job->ground)
+		return *job->ground;
+	ground_init(&gr, job->w, job->h, NULL, NULL);
+	return gr;
+}
+
 bool render_reuses_base(const struct render_job *job)
 {
 	const struct smooth_method *sm = job->smooth;
@@ -418,7 +428,8 @@ bool render_reuses_base(const struct render_job *job)
 		if (i > 0 && !render_scale_needed(&job->shade, i))
 			return false;
 	}
-	return sm->frees_base(sigma, b, job->w, job->h);
+	struct ground gr = ground_of(job);
+	return sm->frees_base(sigma, b, &gr);
 }
 
 int render_first_coarse(const struct render_job *job)
@@ -431,7 +442,8 @@ int render_first_coarse(const struct render_job *job)
 	for (int i = 1; i <= b; i++)
 		if (!render_scale_needed(&job->shade, i))
 			return f;
-	while (f > 1 && sm->coarse(plan_sigma(f - 1, job->sigma1), job->w, job->h))
+	struct ground gr = ground_of(job);
+	while (f > 1 && sm->coarse(plan_sigma(f - 1, job->sigma1), &gr))
 		f--;
 	return f;
 }
@@ -788,7 +800,8 @@ static int job_halo(const struct render_job *job)
 	double sigma[XS_MAX_SCALES + 1];
 	for (int i = 0; i <= job->shade.b; i++)
 		sigma[i] = plan_sigma(i, job->sigma1);
-	return job->smooth->halo(sigma, job->shade.b, job->w, job->h) + 2;
+	struct ground gr = ground_of(job);
+	return job->smooth->halo(sigma, job->shade.b, &gr) + 2;
 }
 
 static void window(const struct render_job *job, int *x0, int *y0, int *w,

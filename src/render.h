@@ -39,6 +39,9 @@ struct render_job {
 	const struct smooth_method *smooth;
 	struct shade_params shade;
 	double sigma1;
+	/* The smoothing's ground (smooth.h, method.md 3b): sigma1 is in
+	 * pixels of the reference spacing; NULL: square pixels. */
+	const struct ground *ground;
 	/* What is delivered for each pixel, in planes, in this order: c lit by
 	 * SHADE; c' lit by SHADE2 when LIGHTS is 2 (same normals, another
 	 * light); the heights when HEIGHTS; then with LAYERS (multiscale

@@ -1,4 +1,5 @@
 /* smooth.c - the table of smoothing methods and field storage. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -44,4 +45,45 @@ void field_free(struct field *f)
 	mem_release(f->q);
 	mem_release(f->w);
 	f->p = f->q = f->w = NULL;
+}
+
+void ground_init(struct ground *gr, int rw, int rh, const double *fx,
+                 const double *fy)
+{
+	gr->rw = rw;
+	gr->rh = rh;
+	gr->fx = gr->fy = NULL;
+	gr->uniform = true;
+	gr->fmin = gr->fmax = 1.0;
+	if (!fx || !fy)
+		return;
+	bool square = true;
+	double lo = INFINITY, hi = 0;
+	for (int r = 0; r < rh; r++) {
+		square = square && fx[r] == 1.0 && fy[r] == 1.0;
+		gr->uniform = gr->uniform && fx[r] == fx[0] && fy[r] == fy[0];
+		lo = fmin(lo, fmin(fx[r], fy[r]));
+		hi = fmax(hi, fmax(fx[r], fy[r]));
+	}
+	if (square)
+		return;
+	gr->fx = fx;
+	gr->fy = fy;
+	gr->fmin = lo;
+	gr->fmax = hi;
+}
+
+static long clamp_row(const struct ground *gr, long r)
+{
+	return r < 0 ? 0 : r >= gr->rh ? gr->rh - 1 : r;
+}
+
+double ground_fx(const struct ground *gr, long r)
+{
+	return ground_square(gr) ? 1.0 : gr->fx[clamp_row(gr, r)];
+}
+
+double ground_fy(const struct ground *gr, long r)
+{
+	return ground_square(gr) ? 1.0 : gr->fy[clamp_row(gr, r)];
 }

@@ -22,7 +22,33 @@ struct field {
  * region gives bit for bit the pixels of the whole raster there. */
 struct grid {
 	int w, h, x0, y0, raster_w, raster_h;
+	const struct ground *gr;   /* NULL: square on the ground */
 };
+
+/* The ground under the scales (method.md 3b): scale SIGMA (pixels of the
+ * raster's reference spacing, the finer direction of its centre row) is
+ * SIGMA * FX[R] pixels along x and SIGMA * FY[R] along y at raster row R
+ * of a RW x RH raster.  FX and FY are NULL where both are 1 on every row
+ * (square pixels: section 3, computed as it always was). */
+struct ground {
+	int rw, rh;
+	const double *fx, *fy;
+	bool uniform;            /* the same FX, FY on every row */
+	double fmin, fmax;       /* the least and largest of all FX, FY */
+};
+
+/* A RW x RH raster's ground from per-row factors FX, FY (NULL: square);
+ * they must outlive it. */
+void ground_init(struct ground *gr, int rw, int rh, const double *fx,
+                 const double *fy);
+/* Whether the ground is square (every factor 1). */
+static inline bool ground_square(const struct ground *gr)
+{
+	return !gr || !gr->fx;
+}
+/* The factors at raster row R (clamped into the raster). */
+double ground_fx(const struct ground *gr, long r);
+double ground_fy(const struct ground *gr, long r);
 
 /* A rectangle of a region, [x0, x1) x [y0, y1). */
 struct rect {
@@ -55,7 +81,7 @@ struct smooth_method {
 	 * raster and every scale computed in order: the renderer may then
 	 * keep n_2, n_3 .. in BASE's storage once band 0 is shaded, and hold
 	 * two full-resolution fields instead of three. */
-	bool (*frees_base)(const double *sigma, int b, int rw, int rh);
+	bool (*frees_base)(const double *sigma, int b, const struct ground *gr);
 	int (*prepare)(void *state, const struct field *base);
 	/* Optional, together: coarse scales, held at a coarser level and
 	 * brought to full resolution a row at a time, so that the renderer
@@ -68,7 +94,7 @@ struct smooth_method {
 	 * scale I into P, Q and (with the weight channel) W, the same floats
 	 * as SCALE gives there, cheapest in order of Y; ROWS_CLOSE frees the
 	 * reader. */
-	bool (*coarse)(double sigma, int rw, int rh);
+	bool (*coarse)(double sigma, const struct ground *gr);
 	int (*keep)(void *state, const struct field *base, int i, double sigma,
 	            const struct rect *need);
 	void *(*rows_open)(const void *state, int x0, int x1);
@@ -76,11 +102,13 @@ struct smooth_method {
 	void (*rows_close)(void *reader);
 	/* Relative cost of one scale, for progress. */
 	double (*cost)(double sigma);
-	/* How scale SIGMA is computed on a RW x RH raster, for --explain. */
-	void (*describe)(double sigma, int rw, int rh, char *buf, size_t size);
-	/* Context (pixels) a pixel of the largest scale depends on: the halo
-	 * a region needs around what it keeps. */
-	int (*halo)(const double *sigma, int b, int rw, int rh);
+	/* How scale SIGMA is computed on the raster GR, for --explain. */
+	void (*describe)(double sigma, const struct ground *gr, char *buf,
+	                 size_t size);
+	/* Context (pixels, along x or y, whichever is more) a pixel of the
+	 * largest scale depends on: the halo a region needs around what it
+	 * keeps. */
+	int (*halo)(const double *sigma, int b, const struct ground *gr);
 };
 
 extern const struct smooth_method smooth_exact, smooth_pyramid;
@@ -89,14 +117,17 @@ extern const struct smooth_method *const smooth_methods[];
 const struct smooth_method *smooth_find(const char *name);
 
 /* OUT = BASE blurred by the reference kernel (sampled Gaussian to 4
- * sigma, reflecting at the raster's borders) on grid G, within NEED
- * (NULL: everywhere); the other methods
- * use it for the scales where it is the cheaper way.  TMP holds W*H
- * floats. */
+ * sigma, reflecting at the raster's borders; round on the ground, 3b, on
+ * G's ground) on grid G, within NEED (NULL: everywhere); the other
+ * methods use it for the scales where it is the cheaper way. */
 int smooth_exact_field(const struct field *base, double sigma,
                        const struct grid *g, const struct rect *need,
                        struct field *out);
 int smooth_exact_halo(double sigma);
+/* The widths along x and y of scale SIGMA at region rows N->y0 .. y1 - 1
+ * of G, into SX[y], SY[y] (indexed by region row). */
+void smooth_row_widths(const struct grid *g, double sigma, const struct rect *n,
+                       double *sx, double *sy);
 
 /* Field storage for a W x H grid, with or without the weight channel. */
 int field_alloc(struct field *f, size_t n, int with_weight);

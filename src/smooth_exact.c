@@ -8,14 +8,51 @@
 #include "mem.h"
 #include "smooth.h"
 
+void smooth_row_widths(const struct grid *g, double sigma, const struct rect *n,
+                       double *sx, double *sy)
+{
+	for (int y = n->y0; y < n->y1; y++) {
+		sx[y] = sigma * ground_fx(g->gr, g->y0 + y);
+		sy[y] = sigma * ground_fy(g->gr, g->y0 + y);
+	}
+}
+
+/* Round on the ground where the factors change from row to row: each
+ * row its own kernels (3b's per-row definition, y then x). */
+static int exact_rows(const struct field *base, double sigma,
+                      const struct grid *g, const struct rect *need,
+                      struct field *out)
+{
+	struct rect all = { 0, 0, g->w, g->h };
+	const struct rect *n = need ? need : &all;
+	double *sx = malloc(sizeof(double) * 2 * (size_t)(g->h > 0 ? g->h : 1));
+	if (!sx) {
+		error_set("out of memory");
+		return -1;
+	}
+	double *sy = sx + g->h;
+	smooth_row_widths(g, sigma, n, sx, sy);
+	int rc = gauss_blur_rows(base->p, out->p, g, n, sx, sy);
+	if (rc == 0)
+		rc = gauss_blur_rows(base->q, out->q, g, n, sx, sy);
+	if (rc == 0 && base->w)
+		rc = gauss_blur_rows(base->w, out->w, g, n, sx, sy);
+	free(sx);
+	return rc;
+}
+
 int smooth_exact_field(const struct field *base, double sigma,
                        const struct grid *g, const struct rect *need,
                        struct field *out)
 {
+	if (!ground_square(g->gr) && !g->gr->uniform)
+		return exact_rows(base, sigma, g, need, out);
+	/* One kernel per axis: square pixels (section 3), or the same
+	 * non-square pixels on every row (projected), separable as a whole. */
 	struct gauss kx, ky = { 0 };
-	if (gauss_make(sigma, g->raster_w, &kx) < 0)
+	if (gauss_make(sigma * ground_fx(g->gr, 0), g->raster_w, &kx) < 0)
 		return -1;
-	int rc = gauss_make(sigma, g->raster_h, &ky);
+	int rc = gauss_make(sigma * ground_fy(g->gr, 0), g->raster_h, &ky);
 	if (rc == 0)
 		rc = gauss_blur(base->p, out->p, g, need, &kx, &ky);
 	if (rc == 0)
@@ -71,11 +108,9 @@ static double exact_cost(double sigma)
 	return 1.0 + sigma;
 }
 
-static int exact_halo(const double *sigma, int b, int rw, int rh)
+static int exact_halo(const double *sigma, int b, const struct ground *gr)
 {
-	(void)rw;
-	(void)rh;
-	return smooth_exact_halo(sigma[b]);
+	return smooth_exact_halo(ground_square(gr) ? sigma[b] : sigma[b] * gr->fmax);
 }
 
 const struct smooth_method smooth_exact = {

@@ -24,6 +24,17 @@
  * multiple of 2^Lmax in raster coordinates, so every level's samples sit
  * at the same raster positions whatever the region: tiles of a raster
  * give bit for bit the pixels of the whole render.
+ *
+ * Round on the ground (method.md 3b), where a scale is SX(r) = sigma
+ * fx(r) pixels wide along x and SY(r) = sigma fy(r) along y: the level L
+ * is the one of the narrowest width anywhere on the raster (sigma fmin),
+ * shared by both axes and all rows, and the residual blur at that level
+ * is made per direction and per level row from that row's own widths,
+ *     r_x(j)^2 = (SX(Y_j)^2 - V_L - 4^L / 3) / 4^L     (Y_j: its raster row)
+ * and likewise along y, so that each direction's variance is its target
+ * (the widths change slowly from row to row, so a level row's own width
+ * stands for the rows it feeds).  Square pixels take the code above as
+ * it always was.
  */
 #include <limits.h>
 #include <math.h>
@@ -45,6 +56,15 @@
 
 #define MIN_RESIDUAL 1.5
 #define MAX_LEVEL 24
+
+/* The residual (level px) at level L >= 1 for a full-resolution width
+ * SIGMA: pyramid_level's formula. */
+static double residual_at(double sigma, int L)
+{
+	double s = ldexp(1.0, 2 * L);
+	double v = sigma * sigma / s - (s - 1) / (3 * s) - 1.0 / 3.0;
+	return sqrt(v > 0 ? v : 0);
+}
 
 int pyramid_level(double sigma, double *residual)
 {
@@ -71,12 +91,25 @@ static long scale_margin(int L, double residual)
 	return (long)((int)ceil(4.0 * residual) + 4) << L;
 }
 
-/* Whether scale SIGMA uses the pyramid on a RW x RH raster: when its reach
- * is more than the raster itself, the exact blur is cheaper anyway. */
-static int use_pyramid(double sigma, int rw, int rh, int *level, double *res)
+/* The level of scale SIGMA on ground GR (from its narrowest width) and
+ * the largest residual anywhere (level px), which bounds its reach. */
+static int level_of(double sigma, const struct ground *gr, double *res)
 {
-	*level = pyramid_level(sigma, res);
-	long side = rw > rh ? rw : rh;
+	if (ground_square(gr))
+		return pyramid_level(sigma, res);
+	int L = pyramid_level(sigma * gr->fmin, res);
+	if (L > 0)
+		*res = residual_at(sigma * gr->fmax, L);
+	return L;
+}
+
+/* Whether scale SIGMA uses the pyramid on raster GR: when its reach is
+ * more than the raster itself, the exact blur is cheaper anyway. */
+static int use_pyramid(double sigma, const struct ground *gr, int *level,
+                       double *res)
+{
+	*level = level_of(sigma, gr, res);
+	long side = gr->rw > gr->rh ? gr->rw : gr->rh;
 	return *level > 0 && scale_margin(*level, *res) <= side;
 }
 
@@ -91,13 +124,14 @@ static double increment(double sigma_prev, double sigma)
 /* The reach of scale I's blur when it is blurred at full resolution
  * from scale I-1 (both at level 0, as pyramid_scale chains them): the
  * increment's kernel radius; 0 when scale I does not chain. */
-static long chain_reach(const double *sigma, int i)
+static long chain_reach(const double *sigma, int i, const struct ground *gr)
 {
 	double r;
-	if (i < 2 || pyramid_level(sigma[i - 1], &r) != 0 ||
-	    pyramid_level(sigma[i], &r) != 0)
+	if (i < 2 || level_of(sigma[i - 1], gr, &r) != 0 ||
+	    level_of(sigma[i], gr, &r) != 0)
 		return 0;
-	return smooth_exact_halo(increment(sigma[i - 1], sigma[i]));
+	double inc = increment(sigma[i - 1], sigma[i]);
+	return smooth_exact_halo(ground_square(gr) ? inc : inc * gr->fmax);
 }
 
 /* One axis of the pyramid domain. */
@@ -109,6 +143,7 @@ struct axis {
 
 struct pyramid {
 	struct grid g;
+	struct ground gr;    /* the raster's ground (G's, or square) */
 	int lmax, level, nch;
 	struct axis ax, ay;
 	float *cur[3];       /* the field at `level` (1..lmax), per channel */
@@ -182,7 +217,7 @@ static void pyramid_free(struct pyramid *s)
 	free(s);
 }
 
-static long pyramid_margin(const double *sigma, int b, int rw, int rh,
+static long pyramid_margin(const double *sigma, int b, const struct ground *gr,
                            int *lmax)
 {
 	long margin = 0;
@@ -190,7 +225,7 @@ static long pyramid_margin(const double *sigma, int b, int rw, int rh,
 	for (int i = 1; i <= b; i++) {
 		int L;
 		double r;
-		if (use_pyramid(sigma[i], rw, rh, &L, &r)) {
+		if (use_pyramid(sigma[i], gr, &L, &r)) {
 			*lmax = L > *lmax ? L : *lmax;
 			long m = scale_margin(L, r);
 			margin = m > margin ? m : margin;
@@ -207,6 +242,10 @@ static void *pyramid_start(const struct grid *g, const double *sigma, int b)
 		return NULL;
 	}
 	s->g = *g;
+	if (g->gr)
+		s->gr = *g->gr;
+	else
+		ground_init(&s->gr, g->raster_w, g->raster_h, NULL, NULL);
 	s->b = b;
 	for (int i = 0; i <= b; i++)
 		s->sigma[i] = sigma[i];
@@ -214,10 +253,10 @@ static void *pyramid_start(const struct grid *g, const double *sigma, int b)
 	 * so it must reach as far beyond what is kept as all the later
 	 * increments' kernels together. */
 	for (int i = b; i >= 1; i--) {
-		long next = i < b ? chain_reach(sigma, i + 1) : 0;
+		long next = i < b ? chain_reach(sigma, i + 1, &s->gr) : 0;
 		s->reach[i] = next ? s->reach[i + 1] + (int)next : 0;
 	}
-	long margin = pyramid_margin(sigma, b, g->raster_w, g->raster_h, &s->lmax);
+	long margin = pyramid_margin(sigma, b, &s->gr, &s->lmax);
 	if (s->lmax == 0)
 		return s;
 	axis_plan(&s->ax, g->x0, g->w, g->raster_w, margin, s->lmax);
@@ -377,26 +416,59 @@ static void upsample_plane(const struct pyramid *s, const float *lev, int L,
 	}
 }
 
+/* Round on the ground with factors that change from row to row: the
+ * level rows' residuals along x and y, each from its own raster row. */
+static int level_blur_rows(const struct pyramid *s, int L, double sigma,
+                           const float *in, const struct grid *lg,
+                           const struct rect *need, float *out)
+{
+	struct rect all = { 0, 0, lg->w, lg->h };
+	const struct rect *n = need ? need : &all;
+	double *rx = malloc(sizeof(double) * 2 * (size_t)lg->h);
+	if (!rx) {
+		error_set("out of memory");
+		return -1;
+	}
+	double *ry = rx + lg->h;
+	for (int j = n->y0; j < n->y1; j++) {
+		long Y = s->ay.origin + ((long)j << L);
+		rx[j] = residual_at(sigma * ground_fx(&s->gr, Y), L);
+		ry[j] = residual_at(sigma * ground_fy(&s->gr, Y), L);
+	}
+	int rc = gauss_blur_rows(in, out, lg, n, rx, ry);
+	free(rx);
+	return rc;
+}
+
 /* Channel C of the field at level L (made from BASE as needed) blurred
- * by the residual RES into the level plane OUT. */
+ * by the residual RES (square pixels; else each direction's and row's
+ * from SIGMA) into the level plane OUT. */
 static int level_blur(struct pyramid *s, const struct field *base, int L,
-                      double res, int c, const struct rect *need, float *out)
+                      double sigma, double res, int c, const struct rect *need,
+                      float *out)
 {
 	s->nch = base->w ? 3 : 2;
 	while (s->level < L)
 		if (pyramid_descend(s, base) < 0)
 			return -1;
-	struct gauss kx, ky = { 0 };
-	if (gauss_make(res, s->ax.len[L], &kx) < 0)
-		return -1;
-	if (gauss_make(res, s->ay.len[L], &ky) < 0) {
-		gauss_free(&kx);
-		return -1;
-	}
 	/* The level plane is its own little raster: its edges are the clamped
 	 * zone, farther out than anything kept. */
 	struct grid lg = { s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
-	                   s->ay.len[L] };
+	                   s->ay.len[L], NULL };
+	if (!ground_square(&s->gr) && !s->gr.uniform)
+		return level_blur_rows(s, L, sigma, s->cur[c], &lg, need, out);
+	double resx = res, resy = res;
+	if (!ground_square(&s->gr)) {
+		resx = residual_at(sigma * s->gr.fx[0], L);
+		resy = residual_at(sigma * s->gr.fy[0], L);
+	}
+	struct gauss kx, ky = { 0 };
+	if (gauss_make(resx, s->ax.len[L], &kx) < 0)
+		return -1;
+	if (gauss_make(resy, s->ay.len[L], &ky) < 0) {
+		gauss_free(&kx);
+		return -1;
+	}
 	int rc = gauss_blur(s->cur[c], out, &lg, need, &kx, &ky);
 	gauss_free(&kx);
 	gauss_free(&ky);
@@ -427,7 +499,7 @@ static int pyramid_scale(void *state, const struct field *base,
 		}
 	int L;
 	double res;
-	if (!use_pyramid(sigma, s->g.raster_w, s->g.raster_h, &L, &res)) {
+	if (!use_pyramid(sigma, &s->gr, &L, &res)) {
 		/* From the previous full-resolution scale when that is PREV. */
 		int chain = L == 0 && sigma_prev > 0 && sigma_prev == s->full_sigma &&
 		            sigma > sigma_prev;
@@ -445,18 +517,18 @@ static int pyramid_scale(void *state, const struct field *base,
 	float *dst[3] = { out->p, out->q, out->w };
 	int rc = 0;
 	for (int c = 0; c < (base->w ? 3 : 2) && rc == 0; c++) {
-		rc = level_blur(s, base, L, res, c, NULL, s->blurred);
+		rc = level_blur(s, base, L, sigma, res, c, NULL, s->blurred);
 		if (rc == 0)
 			upsample_plane(s, s->blurred, L, &n, dst[c]);
 	}
 	return rc;
 }
 
-static bool pyramid_coarse(double sigma, int rw, int rh)
+static bool pyramid_coarse(double sigma, const struct ground *gr)
 {
 	int L;
 	double r;
-	return use_pyramid(sigma, rw, rh, &L, &r);
+	return use_pyramid(sigma, gr, &L, &r);
 }
 
 static int pyramid_keep(void *state, const struct field *base, int i,
@@ -466,7 +538,7 @@ static int pyramid_keep(void *state, const struct field *base, int i,
 	int L;
 	double res;
 	if (i < 0 || i > XS_MAX_SCALES ||
-	    !use_pyramid(sigma, s->g.raster_w, s->g.raster_h, &L, &res)) {
+	    !use_pyramid(sigma, &s->gr, &L, &res)) {
 		error_set("internal: scale %d is not a pyramid scale", i);
 		return -1;
 	}
@@ -490,7 +562,7 @@ static int pyramid_keep(void *state, const struct field *base, int i,
 		mem_release(s->kept[i].c[c]);
 		if (!(s->kept[i].c[c] = mem_alloc(sizeof(float) * (size_t)kw * kh)))
 			return -1;
-		if (level_blur(s, base, L, res, c, &lr, s->blurred) < 0)
+		if (level_blur(s, base, L, sigma, res, c, &lr, s->blurred) < 0)
 			return -1;
 		for (int y = 0; y < kh; y++)
 			memcpy(s->kept[i].c[c] + (size_t)y * kw,
@@ -580,12 +652,13 @@ static void pyramid_stop(void *state)
  * BASE); pyramid scales start from level 1, which prepare() makes at
  * once.  Only a coarse scale too wide for the pyramid on this raster
  * (blurred exactly from BASE instead) reads BASE later. */
-static bool pyramid_frees_base(const double *sigma, int b, int rw, int rh)
+static bool pyramid_frees_base(const double *sigma, int b,
+                               const struct ground *gr)
 {
 	for (int i = 2; i <= b; i++) {
 		int L;
 		double r;
-		if (!use_pyramid(sigma[i], rw, rh, &L, &r) && L > 0)
+		if (!use_pyramid(sigma[i], gr, &L, &r) && L > 0)
 			return false;
 	}
 	return true;
@@ -604,22 +677,26 @@ static double pyramid_cost(double sigma)
 	return pyramid_level(sigma, &r) == 0 ? 1.0 + sigma : 1.0;
 }
 
-static void pyramid_describe(double sigma, int rw, int rh, char *buf,
+static void pyramid_describe(double sigma, const struct ground *gr, char *buf,
                              size_t size)
 {
 	int L;
 	double r;
-	if (use_pyramid(sigma, rw, rh, &L, &r))
+	if (!use_pyramid(sigma, gr, &L, &r))
+		snprintf(buf, size, "exact at full resolution");
+	else if (ground_square(gr))
 		snprintf(buf, size, "pyramid level %d (1/%d), residual %.3f level px",
 		         L, 1 << L, r);
 	else
-		snprintf(buf, size, "exact at full resolution");
+		snprintf(buf, size, "pyramid level %d (1/%d), residual %.3f to %.3f "
+		         "level px (by direction and row)", L, 1 << L,
+		         residual_at(sigma * gr->fmin, L), r);
 }
 
-static int pyramid_halo(const double *sigma, int b, int rw, int rh)
+static int pyramid_halo(const double *sigma, int b, const struct ground *gr)
 {
 	int lmax;
-	long m = pyramid_margin(sigma, b, rw, rh, &lmax);
+	long m = pyramid_margin(sigma, b, gr, &lmax);
 	/* Scales blurred exactly at full resolution reach 4 sigma from BASE;
 	 * chained (L = 0), each from the one before, they reach the sum of
 	 * their increments' 4 sigma, which is more (sum of the increments >=
@@ -629,10 +706,12 @@ static int pyramid_halo(const double *sigma, int b, int rw, int rh)
 	for (int i = 1; i <= b; i++) {
 		int L;
 		double r;
-		if (use_pyramid(sigma[i], rw, rh, &L, &r))
+		if (use_pyramid(sigma[i], gr, &L, &r))
 			continue;
-		long c = chain_reach(sigma, i);
-		chain = c ? chain + c : smooth_exact_halo(sigma[i]);
+		long c = chain_reach(sigma, i, gr);
+		chain = c ? chain + c
+		          : smooth_exact_halo(ground_square(gr) ? sigma[i]
+		                                                : sigma[i] * gr->fmax);
 		if (chain > m)
 			m = chain;
 	}

@@ -30,8 +30,10 @@ struct spacing *spacing_new(const double gt[6], int height,
 	if (s) {
 		s->dx = malloc(sizeof(double) * (size_t)height);
 		s->dy = malloc(sizeof(double) * (size_t)height);
+		s->fx = malloc(sizeof(double) * (size_t)height);
+		s->fy = malloc(sizeof(double) * (size_t)height);
 	}
-	if (!s || !s->dx || !s->dy) {
+	if (!s || !s->dx || !s->dy || !s->fx || !s->fy) {
 		spacing_free(s);
 		error_set("out of memory");
 		return NULL;
@@ -68,6 +70,7 @@ struct spacing *spacing_new(const double gt[6], int height,
 			if (!(s->dx[r] > 1e-6 * s->dy[r]))
 				s->dx[r] = 1e-6 * s->dy[r];
 		}
+		spacing_round(s);
 		return s;
 	} else if (srs && OSRIsProjected(srs)) {
 		s->kind = SPACING_PROJECTED;
@@ -91,7 +94,21 @@ struct spacing *spacing_new(const double gt[6], int height,
 		s->dx[r] = cx;
 		s->dy[r] = cy;
 	}
+	spacing_round(s);
 	return s;
+}
+
+void spacing_round(struct spacing *s)
+{
+	int rc = s->height / 2;
+	s->ref = fmin(s->dx[rc], s->dy[rc]);
+	for (int r = 0; r < s->height; r++) {
+		/* REF / dx is exactly 1 where dx is REF: square pixels keep
+		 * section 3's widths to the last bit. */
+		double fx = s->ref / s->dx[r], fy = s->ref / s->dy[r];
+		s->fx[r] = fmin(fx, SPACING_ROUND_CAP * fy);
+		s->fy[r] = fmin(fy, SPACING_ROUND_CAP * fx);
+	}
 }
 
 void spacing_free(struct spacing *s)
@@ -100,5 +117,7 @@ void spacing_free(struct spacing *s)
 		return;
 	free(s->dx);
 	free(s->dy);
+	free(s->fx);
+	free(s->fy);
 	free(s);
 }

@@ -18,13 +18,32 @@ struct spacing {
 	double *dx, *dy;     /* per row, metres (or vertical units) */
 	double unit;         /* metres per CRS unit (projected) */
 	double a, f;         /* ellipsoid (geographic) */
+	/* Smoothing round on the ground (method.md 3b): the reference spacing
+	 * (the finer direction of the whole raster's centre row), in which a
+	 * bare --sigma counts pixels, and per row the factors that turn a
+	 * width in reference pixels into pixels along x and y, REF / dx and
+	 * REF / dy, each at most SPACING_ROUND_CAP times the other. */
+	double ref;
+	double *fx, *fy;
 };
+
+/* Where a pixel is more than this many times taller than it is wide on
+ * the ground (above 82.8 degrees of latitude on a raster in degrees, and
+ * at the pole, where dx is 0), the smoothing's width along x stays this
+ * many times its width along y, in pixels: the halo then stays within
+ * SPACING_ROUND_CAP times the halo along y, whatever the latitude, and
+ * the smoothing there is narrower east-west than north-south on the
+ * ground. */
+#define SPACING_ROUND_CAP 8.0
 
 /* Spacing for a north-up grid of HEIGHT rows with geotransform GT and
  * CRS SRS (may be NULL).  SCALE > 0 overrides the CRS as gdaldem's -s. */
 struct spacing *spacing_new(const double gt[6], int height,
                             OGRSpatialReferenceH srs, double scale);
 void spacing_free(struct spacing *s);
+
+/* Fills S->ref, S->fx, S->fy from S->dx, S->dy (spacing_new does). */
+void spacing_round(struct spacing *s);
 
 /* One row of a geographic grid: at latitude LAT (degrees, the row's
  * centre), DX = geodesic distance between points DLON degrees apart and DY

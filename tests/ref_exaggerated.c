@@ -6,12 +6,18 @@
  *
  *   ref_exaggerated DEM OUT.tif A B AZ ALT Z S SIGMA1 P K
  *
- * S = 0 takes the spacing from the CRS.  OUT is a Byte GeoTIFF encoded as
+ * S = 0 takes the spacing from the CRS.  SIGMA1 is in pixels of the
+ * reference spacing, or a ground width with a unit (90m, 1.5km, 100ft).
+ * The smoothing is round on the ground (method.md 3b): per output row,
+ * the rows around it blurred along y with that row's width, then the row
+ * along x with its own, where widths in pixels are at most 8 times one
+ * another (exshade's pole cap).  OUT is a Byte GeoTIFF encoded as
  * 1 + round(254 c), 0 for nodata.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gdal.h>
 #include <geodesic.h>
@@ -48,31 +54,43 @@ static int reflect(int i, int n)
 	return i;
 }
 
+/* Sampled Gaussian of width SIGMA to 4 sigma, normalised: taps -R..R. */
+static double *kernel(double sigma, int *R)
+{
+	*R = (int)ceil(4 * sigma);
+	double *k = malloc(sizeof(double) * (2 * *R + 1)), s = 0;
+	for (int i = -*R; i <= *R; i++)
+		s += k[i + *R] = exp(-(double)i * i / (2 * sigma * sigma));
+	for (int i = 0; i <= 2 * *R; i++)
+		k[i] /= s;
+	return k;
+}
+
+static double *FX, *FY;      /* per row: pixels along x, y per sigma px */
+
+/* Section 3b, straight from its formula, one output row at a time. */
 static void blur(const double *in, double *out, double sigma)
 {
-	int R = (int)ceil(4 * sigma);
-	double *k = malloc(sizeof(double) * (2 * R + 1)), s = 0;
-	for (int i = -R; i <= R; i++)
-		s += k[i + R] = exp(-(double)i * i / (2 * sigma * sigma));
-	for (int i = 0; i <= 2 * R; i++)
-		k[i] /= s;
-	double *t = malloc(sizeof(double) * (size_t)W * H);
-	for (int r = 0; r < H; r++)
+	double *t = malloc(sizeof(double) * (size_t)W);
+	for (int r = 0; r < H; r++) {
+		int Ry, Rx;
+		double *ky = kernel(sigma * FY[r], &Ry), *kx = kernel(sigma * FX[r], &Rx);
 		for (int c = 0; c < W; c++) {
 			double a = 0;
-			for (int i = -R; i <= R; i++)
-				a += k[i + R] * in[(size_t)r * W + reflect(c + i, W)];
-			t[(size_t)r * W + c] = a;
+			for (int i = -Ry; i <= Ry; i++)
+				a += ky[i + Ry] * in[(size_t)reflect(r + i, H) * W + c];
+			t[c] = a;
 		}
-	for (int r = 0; r < H; r++)
 		for (int c = 0; c < W; c++) {
 			double a = 0;
-			for (int i = -R; i <= R; i++)
-				a += k[i + R] * t[(size_t)reflect(r + i, H) * W + c];
+			for (int i = -Rx; i <= Rx; i++)
+				a += kx[i + Rx] * t[reflect(c + i, W)];
 			out[(size_t)r * W + c] = a;
 		}
+		free(kx);
+		free(ky);
+	}
 	free(t);
-	free(k);
 }
 
 static double clampd(double v, double lo, double hi)
@@ -93,9 +111,10 @@ int main(int argc, char **argv)
 		fprintf(stderr, "usage: ref_exaggerated DEM OUT A B AZ ALT Z S SIGMA1 P K\n");
 		return 2;
 	}
+	char *suffix;
 	double a = atof(argv[3]), az = atof(argv[5]) * M_PI / 180,
 	       alt = atof(argv[6]) * M_PI / 180, zf = atof(argv[7]),
-	       S = atof(argv[8]), s1 = atof(argv[9]), P = atof(argv[10]),
+	       S = atof(argv[8]), s1 = strtod(argv[9], &suffix), P = atof(argv[10]),
 	       K = atof(argv[11]);
 	int b = atoi(argv[4]);
 	GDALAllRegister();
@@ -137,7 +156,23 @@ int main(int argc, char **argv)
 			dx[r] = fabs(gt[1]) * u;
 			dy[r] = fabs(gt[5]) * u;
 		}
+		if (!(dx[r] > 1e-6 * dy[r]))     /* the pole: as exshade */
+			dx[r] = 1e-6 * dy[r];
 	}
+	/* 3b: the reference spacing, the finer direction of the centre row */
+	double ref = fmin(dx[H / 2], dy[H / 2]);
+	FX = malloc(sizeof(double) * H);
+	FY = malloc(sizeof(double) * H);
+	for (int r = 0; r < H; r++) {
+		FX[r] = fmin(ref / dx[r], 8 * ref / dy[r]);
+		FY[r] = fmin(ref / dy[r], 8 * ref / dx[r]);
+	}
+	if (strcmp(suffix, "m") == 0)
+		s1 /= ref;
+	else if (strcmp(suffix, "km") == 0)
+		s1 *= 1000 / ref;
+	else if (strcmp(suffix, "ft") == 0)
+		s1 *= 0.3048 / ref;
 	/* m0 = (-w zx, -w zy, w) */
 	double *m0[3], *mi[3], *mj[3];
 	for (int k = 0; k < 3; k++) {
