@@ -121,6 +121,18 @@ static double increment(double sigma_prev, double sigma)
 	return sqrt(sigma * sigma - sigma_prev * sigma_prev);
 }
 
+/* Whether a full-resolution scale SIGMA is blurred from SIGMA_PREV (by
+ * the increment) rather than from the finest field.  Square pixels:
+ * always.  Else only while the increment is at least a pixel wide in
+ * both directions: a sampled Gaussian much narrower than a pixel has
+ * much less than its variance (0.03 px^2 instead of 0.12 at 0.35 px, a
+ * raster in degrees at 70 degrees north-south), and a chain of them
+ * falls short of the scale's width. */
+static bool chains(double sigma_prev, double sigma, const struct ground *gr)
+{
+	return ground_square(gr) || increment(sigma_prev, sigma) * gr->fmin >= 1.0;
+}
+
 /* The reach of scale I's blur when it is blurred at full resolution
  * from scale I-1 (both at level 0, as pyramid_scale chains them): the
  * increment's kernel radius; 0 when scale I does not chain. */
@@ -128,7 +140,7 @@ static long chain_reach(const double *sigma, int i, const struct ground *gr)
 {
 	double r;
 	if (i < 2 || level_of(sigma[i - 1], gr, &r) != 0 ||
-	    level_of(sigma[i], gr, &r) != 0)
+	    level_of(sigma[i], gr, &r) != 0 || !chains(sigma[i - 1], sigma[i], gr))
 		return 0;
 	double inc = increment(sigma[i - 1], sigma[i]);
 	return smooth_exact_halo(ground_square(gr) ? inc : inc * gr->fmax);
@@ -502,7 +514,7 @@ static int pyramid_scale(void *state, const struct field *base,
 	if (!use_pyramid(sigma, &s->gr, &L, &res)) {
 		/* From the previous full-resolution scale when that is PREV. */
 		int chain = L == 0 && sigma_prev > 0 && sigma_prev == s->full_sigma &&
-		            sigma > sigma_prev;
+		            sigma > sigma_prev && chains(sigma_prev, sigma, &s->gr);
 		const struct field *from = chain ? prev : base;
 		double inc = chain ? increment(sigma_prev, sigma) : sigma;
 		s->full_sigma = sigma;
@@ -658,7 +670,8 @@ static bool pyramid_frees_base(const double *sigma, int b,
 	for (int i = 2; i <= b; i++) {
 		int L;
 		double r;
-		if (!use_pyramid(sigma[i], gr, &L, &r) && L > 0)
+		if (!use_pyramid(sigma[i], gr, &L, &r) &&
+		    (L > 0 || !chains(sigma[i - 1], sigma[i], gr)))
 			return false;
 	}
 	return true;
