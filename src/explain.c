@@ -71,10 +71,11 @@ static void explain_widths(const struct spacing *sp,
 		printf("\n");
 	}
 	for (int k = 0; k < nr; k++)
-		if (sp->fx[rows[k]] < sp->ref / sp->dx[rows[k]] ||
-		    sp->fy[rows[k]] < sp->ref / sp->dy[rows[k]]) {
-			printf("  (pixels more than %g times taller than wide: x at "
-			       "most %g times y, in pixels)\n", SPACING_ROUND_CAP,
+		if (sp->dx[rows[k]] * SPACING_ROUND_CAP < sp->dy[rows[k]] ||
+		    sp->dy[rows[k]] * SPACING_ROUND_CAP < sp->dx[rows[k]]) {
+			printf("  (pole cap: pixels more than %g times taller than "
+			       "wide are taken as %g times, x at most %g times y in "
+			       "pixels)\n", SPACING_ROUND_CAP, SPACING_ROUND_CAP,
 			       SPACING_ROUND_CAP);
 			break;
 		}

@@ -100,14 +100,16 @@ struct spacing *spacing_new(const double gt[6], int height,
 
 void spacing_round(struct spacing *s)
 {
+	/* The pole cap: for the smoothing, a pixel is at least 1/CAP as wide
+	 * as it is tall, and as tall as it is wide. */
+	const double c = SPACING_ROUND_CAP;
 	int rc = s->height / 2;
-	s->ref = fmin(s->dx[rc], s->dy[rc]);
+	s->ref = fmin(fmax(s->dx[rc], s->dy[rc] / c), fmax(s->dy[rc], s->dx[rc] / c));
 	for (int r = 0; r < s->height; r++) {
 		/* REF / dx is exactly 1 where dx is REF: square pixels keep
 		 * section 3's widths to the last bit. */
-		double fx = s->ref / s->dx[r], fy = s->ref / s->dy[r];
-		s->fx[r] = fmin(fx, SPACING_ROUND_CAP * fy);
-		s->fy[r] = fmin(fy, SPACING_ROUND_CAP * fx);
+		s->fx[r] = s->ref / fmax(s->dx[r], s->dy[r] / c);
+		s->fy[r] = s->ref / fmax(s->dy[r], s->dx[r] / c);
 	}
 }
 

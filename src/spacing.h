@@ -22,18 +22,19 @@ struct spacing {
 	 * (the finer direction of the whole raster's centre row), in which a
 	 * bare --sigma counts pixels, and per row the factors that turn a
 	 * width in reference pixels into pixels along x and y, REF / dx and
-	 * REF / dy, each at most SPACING_ROUND_CAP times the other. */
+	 * REF / dy, where dx and dy are taken at least 1/SPACING_ROUND_CAP of
+	 * each other (the reference too). */
 	double ref;
 	double *fx, *fy;
 };
 
 /* Where a pixel is more than this many times taller than it is wide on
  * the ground (above 82.8 degrees of latitude on a raster in degrees, and
- * at the pole, where dx is 0), the smoothing's width along x stays this
- * many times its width along y, in pixels: the halo then stays within
- * SPACING_ROUND_CAP times the halo along y, whatever the latitude, and
- * the smoothing there is narrower east-west than north-south on the
- * ground. */
+ * at the pole, where dx is 0), the smoothing takes it as 1/CAP as wide as
+ * it is tall: its width along x stays at most CAP times its width along
+ * y, in pixels, so that the halo stays within CAP times the halo along y
+ * whatever the latitude; the smoothing there is narrower east-west than
+ * north-south on the ground.  Likewise the other way round. */
 #define SPACING_ROUND_CAP 8.0
 
 /* Spacing for a north-up grid of HEIGHT rows with geotransform GT and

@@ -10,8 +10,8 @@
  * reference spacing, or a ground width with a unit (90m, 1.5km, 100ft).
  * The smoothing is round on the ground (method.md 3b): per output row,
  * the rows around it blurred along y with that row's width, then the row
- * along x with its own, where widths in pixels are at most 8 times one
- * another (exshade's pole cap).  OUT is a Byte GeoTIFF encoded as
+ * along x with its own, pixels taken as at least 1/8 as wide as they are
+ * tall and as tall as wide (exshade's pole cap).  OUT is a Byte GeoTIFF encoded as
  * 1 + round(254 c), 0 for nodata.
  */
 #include <math.h>
@@ -160,12 +160,18 @@ int main(int argc, char **argv)
 			dx[r] = 1e-6 * dy[r];
 	}
 	/* 3b: the reference spacing, the finer direction of the centre row */
-	double ref = fmin(dx[H / 2], dy[H / 2]);
+	/* pole cap: for the smoothing, pixels at least 1/8 as wide as tall */
+	double *ex = malloc(sizeof(double) * H), *ey = malloc(sizeof(double) * H);
+	for (int r = 0; r < H; r++) {
+		ex[r] = fmax(dx[r], dy[r] / 8);
+		ey[r] = fmax(dy[r], dx[r] / 8);
+	}
+	double ref = fmin(ex[H / 2], ey[H / 2]);
 	FX = malloc(sizeof(double) * H);
 	FY = malloc(sizeof(double) * H);
 	for (int r = 0; r < H; r++) {
-		FX[r] = fmin(ref / dx[r], 8 * ref / dy[r]);
-		FY[r] = fmin(ref / dy[r], 8 * ref / dx[r]);
+		FX[r] = ref / ex[r];
+		FY[r] = ref / ey[r];
 	}
 	if (strcmp(suffix, "m") == 0)
 		s1 /= ref;
