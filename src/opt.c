@@ -324,6 +324,11 @@ static int opt_sigma(const char *arg, struct options *o)
 			num[n - k] = '\0';
 			o->sigma_unit = units[i].metres;
 			o->sigma_suffix = units[i].suffix;
+			if (opt_number("--sigma", num, -1e12, 1e12, &o->sigma) < 0) {
+				error_set("--sigma: '%s' is not a number of pixels, or of "
+				          "m, km or ft", arg);
+				return -1;
+			}
 			return positive("--sigma", num, 1e12, &o->sigma);
 		}
 	}

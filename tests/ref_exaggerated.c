@@ -148,8 +148,8 @@ int main(int argc, char **argv)
 			double lat = gt[3] + (r + 0.5) * gt[5];
 			geod_inverse(&g, lat, 0, lat, fabs(gt[1]), &s12, &a1, &a2);
 			dx[r] = s12;
-			geod_inverse(&g, lat - fabs(gt[5]) / 2, 0, lat + fabs(gt[5]) / 2,
-			             0, &s12, &a1, &a2);
+			geod_inverse(&g, fmax(-90, lat - fabs(gt[5]) / 2), 0,
+			             fmin(90, lat + fabs(gt[5]) / 2), 0, &s12, &a1, &a2);
 			dy[r] = s12;
 		} else {
 			double u = OSRGetLinearUnits(srs, NULL);
