@@ -56,17 +56,19 @@ static void explain_widths(const struct spacing *sp,
 		rows[0] = h / 2;
 		nr = 1;
 	}
-	printf("  band  sigma(%s)   ", unit);
+	printf("  band   sigma_i   ");
 	for (int k = 0; k < nr; k++)
-		printf(by_row ? " x px (row %d)  y px (row %d)" : "      x px       y px",
-		       rows[k], rows[k]);
+		if (by_row)
+			printf("   x (row %d)      y (row %d)", rows[k], rows[k]);
+		else
+			printf("             x              y");
 	printf("\n");
 	for (int i = 0; i <= job->shade.b; i++) {
 		double s = plan_sigma(i, job->sigma1);
-		printf("  %4d  %10.4g", i, s * sp->ref);
+		printf("  %4d  %8.4g %s", i, s * sp->ref, unit);
 		for (int k = 0; k < nr; k++) {
 			int r = rows[k];
-			printf("  %11.4f  %11.4f", s * sp->fx[r], s * sp->fy[r]);
+			printf("  %9.4f px  %9.4f px", s * sp->fx[r], s * sp->fy[r]);
 		}
 		printf("\n");
 	}

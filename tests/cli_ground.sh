@@ -76,8 +76,8 @@ expect_error "--sigma 1e9km (pixels)" 1 "out of range" -- --sigma 1e9km "$WORK/f
 "$EXSHADE" --explain -n 4 "$WORK/f65.tif" > "$WORK/explain"
 check "--explain prints widths in m and px along x and y at rows 0, 300, 599" \
 	sh -c "grep -q '^widths .*round on the ground' '$WORK/explain' &&
-	       grep -q 'x px (row 0)  y px (row 0) x px (row 300)  y px (row 300) x px (row 599)  y px (row 599)' '$WORK/explain' &&
-	       grep -Eq '^ +4 +112.2 +2.85[0-9]+ +1.20[0-9]+ +2.82[0-9]+' '$WORK/explain'"
+	       grep -q 'x (row 0) .*y (row 0) .*x (row 300) .*y (row 300) .*x (row 599) .*y (row 599)' '$WORK/explain' &&
+	       grep -Eq '^ +4 +112.2 m +2.85[0-9]+ px +1.20[0-9]+ px +2.82[0-9]+ px' '$WORK/explain'"
 
 # Square pixels: the output is what it was before 3b, bit for bit (band 1
 # checksums of the renders made before the change)
