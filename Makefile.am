@@ -57,8 +57,10 @@ bench: all $(check_PROGRAMS)
 	$(srcdir)/tests/bench/accuracy
 	$(srcdir)/tests/bench/scale
 	$(srcdir)/tests/bench/effects
+	$(srcdir)/tests/bench/ground
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
+	tests/bench/ground \
 	doc/pictures.sh
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about
