@@ -50,3 +50,23 @@ done
 convert "$tmp/multidirectional.png" "$tmp/igor.png" "$tmp/curvature.png" +append \
 	"$top/doc/peers.png"
 echo "wrote doc/peers.png from $dem"
+
+# Round on the ground (issue 13): the DEM's heights in degrees at 70 N,
+# resampled to 3x its rows' spacing there so that its ground is what it
+# was (a pixel about 74 m wide and 220 m tall); rendered before (smoothing
+# in pixels: EXSHADE_BEFORE, an exshade built before round smoothing) and
+# after, each shown at the ground's aspect (rows stretched 2.92 x).
+# Skipped without EXSHADE_BEFORE.
+if [ -n "${EXSHADE_BEFORE:-}" ] && [ "$dem" != "$top/samples/radial-hill.tif" ]; then
+	gdal_translate -q -r average -outsize 403 145 "$dem" "$tmp/rows.tif"
+	gdal_translate -q -a_srs EPSG:4326 -a_ullr 20 70.5 20.793507 70.214495 \
+		"$tmp/rows.tif" "$tmp/n70.tif"
+	"$EXSHADE_BEFORE" -q "$tmp/n70.tif" "$tmp/before.tif"
+	"$top/exshade" -q "$tmp/n70.tif" "$tmp/after.tif"
+	for f in before after; do
+		gdal_translate -q -of PNG "$tmp/$f.tif" "$tmp/$f.png"
+		convert "$tmp/$f.png" -filter Lanczos -resize '403x424!' "$tmp/$f-g.png"
+	done
+	convert "$tmp/before-g.png" "$tmp/after-g.png" +append "$top/doc/round-on-the-ground.png"
+	echo "wrote doc/round-on-the-ground.png from $dem at 70 N"
+fi
