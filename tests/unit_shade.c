@@ -383,7 +383,7 @@ static void case_blur(void)
 	CHECK_INT(gauss_make(2, H, &ky), 0);
 	CHECK_INT(kx.r, W);
 	CHECK_INT(ky.r, H);
-	CHECK_INT(gauss_blur(in, out, &(struct grid){ W, H, 0, 0, W, H }, NULL,
+	CHECK_INT(gauss_blur(in, out, &(struct grid){ W, H, 0, 0, W, H, NULL }, NULL,
 	                     &kx, &ky), 0);
 	double sin_ = 0, sout = 0;
 	for (int y = 0; y < H; y++)
@@ -406,7 +406,7 @@ static void case_blur(void)
 	CASE_BEGIN();
 	for (int k = 0; k < W * H; k++)
 		in[k] = 1234.5f;
-	CHECK_INT(gauss_blur(in, out, &(struct grid){ W, H, 0, 0, W, H }, NULL,
+	CHECK_INT(gauss_blur(in, out, &(struct grid){ W, H, 0, 0, W, H, NULL }, NULL,
 	                     &kx, &ky), 0);
 	for (int k = 0; k < W * H; k++)
 		CHECK_REL(out[k], 1234.5, 1e-6);
@@ -420,7 +420,7 @@ static void case_blur(void)
 	CHECK_INT(gauss_make(1e8, H, &hy), 0);
 	for (int k = 0; k < W * H; k++)
 		in[k] = (float)((k * 7) % 11) - 3.0f;
-	CHECK_INT(gauss_blur(in, out, &(struct grid){ W, H, 0, 0, W, H }, NULL,
+	CHECK_INT(gauss_blur(in, out, &(struct grid){ W, H, 0, 0, W, H, NULL }, NULL,
 	                     &hx, &hy), 0);
 	double mean = 0;
 	for (int k = 0; k < W * H; k++)
@@ -433,6 +433,65 @@ static void case_blur(void)
 	gauss_free(&kx);
 	gauss_free(&ky);
 	free(kern);
+}
+
+/* Round on the ground (method.md 3b): each row its own widths, the rows
+ * around it along y, then the row along x; against the direct sum, and a
+ * region of the raster gives the whole raster's floats where its kernels
+ * stay inside it. */
+static void case_blur_rows(void)
+{
+	enum { W = 40, H = 30 };
+	static float in[W * H], out[W * H], part[W * H];
+	double sx[H], sy[H];
+	for (int k = 0; k < W * H; k++)
+		in[k] = (float)((k * 37) % 23) - 7.0f;
+	for (int y = 0; y < H; y++) {
+		sx[y] = 1.5 + 0.05 * y;
+		sy[y] = 0.8 + 0.03 * y;
+	}
+	CASE_BEGIN();
+	CHECK_INT(gauss_blur_rows(in, out, &(struct grid){ W, H, 0, 0, W, H, NULL },
+	                          NULL, sx, sy), 0);
+	for (int y = 0; y < H; y++) {
+		float *kx, *ky;
+		int rx = gauss_kernel(sx[y], &kx), ry = gauss_kernel(sy[y], &ky);
+		for (int x = 0; x < W; x++) {
+			double s = 0;
+			for (int j = -ry; j <= ry; j++)
+				for (int i = -rx; i <= rx; i++)
+					s += (double)ky[j + ry] * kx[i + rx] *
+					     in[walk_reflect(y + j, H) * W + walk_reflect(x + i, W)];
+			CHECK_NEAR(out[y * W + x], s, 2e-5);
+		}
+		free(kx);
+		free(ky);
+	}
+	CASE_END("gauss_blur_rows 40x30, widths per row (x 1.5..2.95, y "
+	         "0.8..1.67) = the direct sum of 3b with mirrored indices");
+
+	CASE_BEGIN();
+	/* region [10, 34) x [6, 26): its rows' widths, indexed by region row */
+	enum { X0 = 10, Y0 = 6, RW = 24, RH = 20 };
+	static float rin[RW * RH];
+	double rsx[RH], rsy[RH];
+	for (int y = 0; y < RH; y++) {
+		for (int x = 0; x < RW; x++)
+			rin[y * RW + x] = in[(Y0 + y) * W + X0 + x];
+		rsx[y] = sx[Y0 + y];
+		rsy[y] = sy[Y0 + y];
+	}
+	struct rect need = { 11, 7, 13, 13 };  /* reach 11 x, 7 y: inside */
+	CHECK_INT(gauss_blur_rows(rin, part, &(struct grid){ RW, RH, X0, Y0, W, H,
+	                                                     NULL },
+	                          &need, rsx, rsy), 0);
+	int differ = 0;
+	for (int y = need.y0; y < need.y1; y++)
+		for (int x = need.x0; x < need.x1; x++)
+			differ += part[y * RW + x] != out[(Y0 + y) * W + X0 + x];
+	CHECK_INT(differ, 0);
+	CASE_END("gauss_blur_rows on a region = the whole raster's floats "
+	         "where its kernels stay inside it");
 }
 
 /* Eqs. 3-5 through the method's own detail and finish functions, on
@@ -546,5 +605,6 @@ int main(void)
 	case_kernel();
 	case_reflect();
 	case_blur();
+	case_blur_rows();
 	return unit_exit();
 }
