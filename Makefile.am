@@ -74,9 +74,10 @@ bench: all $(check_PROGRAMS)
 	$(srcdir)/tests/bench/scale
 	$(srcdir)/tests/bench/effects
 	$(srcdir)/tests/bench/tune
+	$(srcdir)/tests/bench/ground
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
-	tests/bench/tune tests/bench/targets \
+	tests/bench/tune tests/bench/targets tests/bench/ground \
 	doc/pictures.sh
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about
