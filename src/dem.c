@@ -111,6 +111,8 @@ struct dem *dem_open(const char *path, int band)
 			OSRSetAxisMappingStrategy(d->srs, OAMS_TRADITIONAL_GIS_ORDER);
 		}
 	}
+	const char *unit = GDALGetRasterUnitType(d->band);
+	d->unit = CPLStrdup(unit ? unit : "");
 	int has = 0;
 	d->nodata = GDALGetRasterNoDataValue(d->band, &has);
 	d->has_nodata = has != 0;
@@ -127,6 +129,7 @@ void dem_close(struct dem *d)
 	if (d->srs)
 		OSRDestroySpatialReference(d->srs);
 	CPLFree(d->wkt);
+	CPLFree(d->unit);
 	if (d->ds)
 		GDALClose(d->ds);
 	free(d);

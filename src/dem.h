@@ -17,6 +17,7 @@ struct dem {
 	bool has_nodata;
 	double nodata;
 	GDALDataType type;
+	char *unit;              /* the band's unit type, "" when none (owned) */
 };
 
 /* GDAL's dataset of the raster file PATH, read-only, or NULL with a

@@ -28,12 +28,41 @@ static const char *spacing_how(const struct spacing *sp, char *buf, size_t n)
 		         sp->f > 0 ? 1.0 / sp->f : 0.0);
 		break;
 	case SPACING_SCALE:
-		snprintf(buf, n, "-s: pixel size times the scale");
+		if (sp->xscale == sp->yscale)
+			snprintf(buf, n, "-s: pixel size times the scale");
+		else
+			snprintf(buf, n, "-xscale, -yscale: pixel width times %.10g, "
+			         "height times %.10g", sp->xscale, sp->yscale);
 		break;
 	case SPACING_NONE:
 		snprintf(buf, n, "no CRS and no -s: pixel units = height units");
 		break;
 	}
+	return buf;
+}
+
+/* Which unit the heights are in, and why. */
+static const char *heights_how(const struct spacing *sp, const char *unit,
+                               char *buf, size_t n)
+{
+	char band[160];
+	if (*unit)
+		snprintf(band, sizeof band, "band unit '%.100s'", unit);
+	else
+		snprintf(band, sizeof band, "the band has no unit");
+	if (sp->kind == SPACING_SCALE)
+		snprintf(buf, n, "in the unit the scale relates to the horizontal "
+		         "(-s or -xscale/-yscale given; %s not used)", band);
+	else if (sp->kind == SPACING_NONE)
+		snprintf(buf, n, "in pixel units (no CRS; %s not used)", band);
+	else if (sp->zkind == SPACING_Z_FOOT || sp->zkind == SPACING_Z_US_FOOT)
+		snprintf(buf, n, "in %s (%s), times %.12g to metres",
+		         sp->zkind == SPACING_Z_FOOT ? "feet" : "US survey feet", band,
+		         sp->zunit);
+	else if (sp->zkind == SPACING_Z_UNKNOWN)
+		snprintf(buf, n, "in metres: %s is not known", band);
+	else
+		snprintf(buf, n, "in metres (%s)", band);
 	return buf;
 }
 
@@ -54,7 +83,8 @@ void explain_print(const struct options *o, const struct dem *d,
 	printf("  dx       %.6g to %.6g\n", lo, hi);
 	spacing_range(sp, sp->dy, &lo, &hi);
 	printf("  dy       %.6g to %.6g\n", lo, hi);
-	printf("heights    times z factor %g\n", job->zfactor);
+	printf("heights    %s\n", heights_how(sp, d->unit, buf, sizeof buf));
+	printf("           times z factor %g\n", o->zfactor);
 	const double *l = job->shade.l;
 	printf("method     %s: %s\n", job->method->name, job->method->summary);
 	if (job->method->curved)
@@ -100,7 +130,8 @@ void explain_print(const struct options *o, const struct dem *d,
 	}
 	/* The passes over each tile, in order. */
 	int lights = job->lights == 2 ? 2 : 1;
-	printf("passes     slopes (Horn)%s once\n",
+	printf("passes     slopes (%s)%s once\n",
+	       job->zt ? "Zevenbergen-Thorne" : "Horn",
 	       job->method->curved ? " and second differences" : "");
 	if (job->method->multiscale) {
 		int scales = 0, terms = 0;

@@ -221,7 +221,8 @@ static void make_job(const struct options *o, struct dem *d,
 	job->h = d->height;
 	job->dx = sp->dx;
 	job->dy = sp->dy;
-	job->zfactor = o->zfactor;
+	job->zfactor = o->zfactor * sp->zunit;   /* heights in metres */
+	job->zt = o->zt;
 	job->method = shade_find(o->method);
 	job->smooth = smooth_find(o->smooth);
 	job->sigma1 = o->sigma;
@@ -438,11 +439,16 @@ static int run(const struct options *o)
 	}
 	if (window(o, d, win) < 0)
 		goto fail;
-	if (!(sp = spacing_new(d->gt, d->height, d->srs, o->scale)))
+	if (!(sp = spacing_new_xy(d->gt, d->height, d->srs,
+	                          o->scale > 0 ? o->scale : o->xscale,
+	                          o->scale > 0 ? o->scale : o->yscale, d->unit)))
 		goto fail;
 	if (sp->kind == SPACING_NONE)
 		msg_warning("%s has no CRS: pixel units are taken as height units "
 		            "(give -s to set the scale)", o->input);
+	else if (sp->kind != SPACING_SCALE && sp->zkind == SPACING_Z_UNKNOWN)
+		msg_warning("%s: band unit '%s' is not known: heights are taken as "
+		            "metres (give -s to set the scale)", o->input, d->unit);
 	make_job(o, d, sp, win, &job);
 	struct attention attention;
 	if (o->has_focus) {

@@ -1,4 +1,5 @@
-/* normals.c - Horn's gradient with gdaldem's edge rule. */
+/* normals.c - Horn's and Zevenbergen-Thorne's gradients with gdaldem's
+ * edge rule. */
 #include <float.h>
 #include <math.h>
 
@@ -123,11 +124,62 @@ void normals_row(const float *up, const float *mid, const float *down,
 	inner(up, mid, down, w, inv8dx, inv8dy, zx, zy);
 }
 
+/* One cell by the general rule, Zevenbergen and Thorne. */
+static void zt_cell(const float *up, const float *mid, const float *down,
+                    int c, int w, bool corner_rows, bool left, bool right,
+                    double inv2dx, double inv2dy, double *zx, double *zy)
+{
+	double win[9];
+	if (!window(up, mid, down, c, w, corner_rows, left, right, win)) {
+		*zx = *zy = NAN;
+		return;
+	}
+	normals_zt(win, inv2dx, inv2dy, zx, zy);
+}
+
+/* The cells between the first and the last, as inner(): the four
+ * neighbours, a NaN one replaced by the centre with a select; the
+ * differences in single precision, as zt_cell(). */
+HOT static void zt_inner(const float *restrict up, const float *restrict mid,
+                         const float *restrict down, int w, double inv2dx,
+                         double inv2dy, double *restrict zx,
+                         double *restrict zy)
+{
+	for (int c = 1; c < w - 1; c++) {
+		float e = mid[c + 1];
+		float b = up[c + 1], d = mid[c], f = mid[c + 2], h = down[c + 1];
+		b = b != b ? e : b;
+		d = d != d ? e : d;
+		f = f != f ? e : f;
+		h = h != h ? e : h;
+		float x = f - d, y = b - h;
+		/* a NaN centre: NaN slopes */
+		zx[c] = (double)x * inv2dx + 0 * (double)e;
+		zy[c] = (double)y * inv2dy + 0 * (double)e;
+	}
+}
+
+void normals_zt_row(const float *up, const float *mid, const float *down,
+                    int w, bool top, bool bottom, bool left, bool right,
+                    double inv2dx, double inv2dy, double *zx, double *zy)
+{
+	bool corner_rows = top || bottom;
+	zt_cell(up, mid, down, 0, w, corner_rows, left, right, inv2dx, inv2dy,
+	        &zx[0], &zy[0]);
+	if (w > 1)
+		zt_cell(up, mid, down, w - 1, w, corner_rows, left, right, inv2dx,
+		        inv2dy, &zx[w - 1], &zy[w - 1]);
+	zt_inner(up, mid, down, w, inv2dx, inv2dy, zx, zy);
+}
+
 double normals_mean_curvature(const double win[9], double zfactor, double dx,
-                              double dy)
+                              double dy, bool zt)
 {
 	double zx, zy;
-	normals_horn(win, zfactor / (8 * dx), zfactor / (8 * dy), &zx, &zy);
+	if (zt)
+		normals_zt(win, zfactor / (2 * dx), zfactor / (2 * dy), &zx, &zy);
+	else
+		normals_horn(win, zfactor / (8 * dx), zfactor / (8 * dy), &zx, &zy);
 	double zxx = zfactor * (win[3] - 2 * win[4] + win[5]) / (dx * dx);
 	double zyy = zfactor * (win[1] - 2 * win[4] + win[7]) / (dy * dy);
 	double zxy = zfactor * (win[2] + win[6] - win[0] - win[8]) / (4 * dx * dy);
@@ -140,12 +192,12 @@ double normals_mean_curvature(const double win[9], double zfactor, double dx,
 void normals_curvature_row(const float *up, const float *mid,
                            const float *down, int w, bool top, bool bottom,
                            bool left, bool right, double zfactor, double dx,
-                           double dy, double *hl)
+                           double dy, bool zt, double *hl)
 {
 	for (int c = 0; c < w; c++) {
 		double win[9];
 		hl[c] = window(up, mid, down, c, w, top || bottom, left, right, win)
-		        ? normals_mean_curvature(win, zfactor, dx, dy) : NAN;
+		        ? normals_mean_curvature(win, zfactor, dx, dy, zt) : NAN;
 	}
 }
 

@@ -1,4 +1,6 @@
-/* normals.h - finest slopes by Horn's 3x3 gradient (method.md section 2). */
+/* normals.h - finest slopes by Horn's 3x3 gradient (method.md section 2)
+ * or by Zevenbergen and Thorne's 4-neighbour one (gdaldem -alg
+ * ZevenbergenThorne). */
 #ifndef NORMALS_H
 #define NORMALS_H
 
@@ -39,6 +41,29 @@ void normals_row(const float *up, const float *mid, const float *down,
                  int w, bool top, bool bottom, bool left, bool right,
                  double inv8dx, double inv8dy, double *zx, double *zy);
 
+/* Zevenbergen and Thorne's slopes of one row, as gdaldem -alg
+ * ZevenbergenThorne computes them: the same padded rows, edge, corner and
+ * nodata rules and arguments as normals_row(), except that the inverse
+ * spacings are INV2DX = z / (2 dx) and INV2DY = z / (2 dy).  Of the
+ * window only b, d, f and h count:
+ *   zx = (f - d) / (2 dx),   zy = (b - h) / (2 dy),
+ * each difference taken in single precision, as gdaldem takes it on
+ * float heights (on integer heights it is exact either way).  At the
+ * corners of the raster, the corner rule makes d (left corners) or f
+ * (right corners) the centre e: a one-sided difference over half the
+ * width. */
+void normals_zt_row(const float *up, const float *mid, const float *down,
+                    int w, bool top, bool bottom, bool left, bool right,
+                    double inv2dx, double inv2dy, double *zx, double *zy);
+
+/* Zevenbergen and Thorne on one 3x3 window (every value present). */
+static inline void normals_zt(const double win[9], double inv2dx,
+                              double inv2dy, double *zx, double *zy)
+{
+	*zx = (double)((float)win[5] - (float)win[3]) * inv2dx;
+	*zy = (double)((float)win[1] - (float)win[7]) * inv2dy;
+}
+
 /* Horn on one 3x3 window (a b c / d e f / g h i, top row north), with
  * every value present. */
 static inline void normals_horn(const double win[9], double inv8dx,
@@ -52,7 +77,9 @@ static inline void normals_horn(const double win[9], double inv8dx,
 
 /* The mean curvature H of the surface z times zfactor over one window
  * (spacings DX, DY), times the cell size sqrt(DX DY): curvature per cell,
- * dimensionless.  Horn's slopes zx, zy and the second differences
+ * dimensionless.  Horn's slopes zx, zy (Zevenbergen and Thorne's with ZT,
+ * whose quadratic fit these second differences are) and the second
+ * differences
  *   zxx = (d - 2e + f) / dx^2, zyy = (b - 2e + h) / dy^2,
  *   zxy = (c + g - a - i) / (4 dx dy)
  * give H = ((1 + zy^2) zxx - 2 zx zy zxy + (1 + zx^2) zyy)
@@ -60,14 +87,14 @@ static inline void normals_horn(const double win[9], double inv8dx,
  * positive where the surface is concave (a valley), negative where it is
  * convex (a ridge). */
 double normals_mean_curvature(const double win[9], double zfactor, double dx,
-                              double dy);
+                              double dy, bool zt);
 
 /* normals_mean_curvature() of every cell of a row, with the windows of
  * normals_row() (the same edge and nodata rules, the same arguments);
- * NaN at a NaN centre. */
+ * NaN at a NaN centre.  ZT: the slopes in H by Zevenbergen and Thorne. */
 void normals_curvature_row(const float *up, const float *mid,
                            const float *down, int w, bool top, bool bottom,
                            bool left, bool right, double zfactor, double dx,
-                           double dy, double *hl);
+                           double dy, bool zt, double *hl);
 
 #endif

@@ -32,6 +32,8 @@ enum {
 	O_VERSION, O_SMOOTH, O_MEMLIMIT, O_SRCWIN, O_PROJWIN,
 	O_AZ2, O_COLORMAP, O_GAMMA, O_COLORMAP2D, O_TINT, O_BLEND, O_ALPHA,
 	O_LAYERS, O_FOCUS, O_FOCUS_RADIUS, O_PRINCIPAL, O_OUTSIZE, O_TR,
+	O_ALG, O_XSCALE, O_YSCALE, O_COMBINED, O_MULTIDIRECTIONAL, O_IGOR,
+	O_VARIANT, O_COMPUTE_EDGES, O_FOREIGN,
 };
 
 /* One table: getopt's names, the help text and the man page's order. */
@@ -49,6 +51,9 @@ static const struct opt_entry table[] = {
 	  "exaggerated (default), toon, cosine, lambert, multidirectional, "
 	  "combined, igor or curvature",
 	  { "method" }, O_METHOD },
+	{ NULL, "-alg, --gradient-alg", "NAME",
+	  "slopes of the finest normals: Horn (default) or ZevenbergenThorne, "
+	  "as gdaldem", { "alg", "gradient-alg" }, O_ALG },
 	{ NULL, "-az, --azimuth", "DEG",
 	  "light azimuth, clockwise from north (default 315)",
 	  { "az", "azimuth" }, O_AZ },
@@ -111,8 +116,26 @@ static const struct opt_entry table[] = {
 	  { "zfactor" }, O_ZFACTOR },
 	{ NULL, "-s, --scale", "F",
 	  "horizontal units times F give vertical units, as gdaldem "
-	  "(default: from the CRS)", { "scale" }, O_SCALE },
-	{ NULL, "-b, --band", "N", "input band (default 1)", { "band" }, O_BAND },
+	  "(default: from the CRS)", { "scale", "s" }, O_SCALE },
+	{ NULL, "-xscale, --xscale", "F",
+	  "as -s for the east-west spacing only; with -yscale", { "xscale" },
+	  O_XSCALE },
+	{ NULL, "-yscale, --yscale", "F",
+	  "as -s for the north-south spacing only; with -xscale", { "yscale" },
+	  O_YSCALE },
+	{ NULL, "-b, --band", "N", "input band (default 1)", { "band", "b" },
+	  O_BAND },
+	{ "gdaldem hillshade", "-combined", NULL, "-m combined",
+	  { "combined" }, O_COMBINED },
+	{ NULL, "-multidirectional", NULL, "-m multidirectional",
+	  { "multidirectional" }, O_MULTIDIRECTIONAL },
+	{ NULL, "-igor", NULL, "-m igor", { "igor" }, O_IGOR },
+	{ NULL, "--variant", "NAME",
+	  "as gdal raster hillshade: regular (-m lambert), combined, "
+	  "multidirectional or Igor", { "variant" }, O_VARIANT },
+	{ NULL, "-compute_edges", NULL,
+	  "accepted: the edges are always computed", { "compute_edges" },
+	  O_COMPUTE_EDGES },
 	{ "Output", "-of", "FORMAT",
 	  "GTiff (default), COG, PNG ... any GDAL format that writes, or EXR",
 	  { "of" }, O_OF },
@@ -148,6 +171,30 @@ static const struct opt_entry table[] = {
 	  O_VERSION },
 };
 #define NOPT (sizeof table / sizeof table[0])
+
+/* Options of gdaldem (and of GDAL's other front ends) that exshade does
+ * not take: named in the error, never read by getopt_long_only as
+ * another option and its value (-zero_for_flat as -z ero_for_flat). */
+static const struct foreign {
+	const char *name, *whose, *hint;
+} foreign[] = {
+	{ "trigonometric", "gdaldem", "it is gdaldem aspect's" },
+	{ "zero_for_flat", "gdaldem", "it is gdaldem aspect's" },
+	{ "exact_color_entry", "gdaldem", "it is gdaldem color-relief's" },
+	{ "nearest_color_entry", "gdaldem", "it is gdaldem color-relief's" },
+	{ "no-edges", "gdal raster hillshade",
+	  "exshade always computes the edges" },
+	{ "config", "GDAL", "set GDAL's configuration options in the "
+	  "environment instead" },
+	{ "debug", "GDAL", "set CPL_DEBUG=ON in the environment instead" },
+	{ "optfile", "GDAL", NULL },
+	{ "help-general", "GDAL", NULL },
+	{ "formats", "GDAL", "gdalinfo --formats lists them" },
+	{ "pause", "GDAL", NULL },
+	{ "locale", "GDAL", NULL },
+	{ "mempreload", "GDAL", NULL },
+};
+#define NFOREIGN (sizeof foreign / sizeof foreign[0])
 
 static void print_help(void)
 {
@@ -301,6 +348,19 @@ static int positive(const char *option, const char *text, double hi,
 	return 0;
 }
 
+/* A gdaldem flag FLAG (-combined ...) that names method METHOD. */
+static int variant(struct options *o, const char *flag, const char *method)
+{
+	if (o->variant && strcmp(o->variant, method) != 0) {
+		error_set("%s and %s: choose one (as gdaldem)", o->variant_flag,
+		          flag);
+		return -1;
+	}
+	o->variant = method;
+	o->variant_flag = flag;
+	return 0;
+}
+
 static int take(int id, const char *arg, struct options *o)
 {
 	switch (id) {
@@ -312,6 +372,41 @@ static int take(int id, const char *arg, struct options *o)
 			return -1;
 		}
 		o->method = arg;
+		o->has_method = true;
+		return 0;
+	case O_ALG:
+		if (strcasecmp(arg, "Horn") == 0)
+			o->zt = false;
+		else if (strcasecmp(arg, "ZevenbergenThorne") == 0)
+			o->zt = true;
+		else {
+			error_set("-alg: '%s' is not Horn or ZevenbergenThorne", arg);
+			return -1;
+		}
+		return 0;
+	case O_XSCALE:
+		return positive("-xscale", arg, BIG, &o->xscale);
+	case O_YSCALE:
+		return positive("-yscale", arg, BIG, &o->yscale);
+	case O_COMBINED:
+		return variant(o, "-combined", "combined");
+	case O_MULTIDIRECTIONAL:
+		return variant(o, "-multidirectional", "multidirectional");
+	case O_IGOR:
+		return variant(o, "-igor", "igor");
+	case O_VARIANT: {
+		static const char *const names[][2] = {
+			{ "regular", "lambert" }, { "combined", "combined" },
+			{ "multidirectional", "multidirectional" }, { "Igor", "igor" },
+		};
+		for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+			if (strcasecmp(arg, names[i][0]) == 0)
+				return variant(o, "--variant", names[i][1]);
+		error_set("--variant: '%s' is not regular, combined, multidirectional "
+		          "or Igor", arg);
+		return -1;
+	}
+	case O_COMPUTE_EDGES:
 		return 0;
 	case O_SMOOTH:
 		if (!smooth_find(arg)) {
@@ -503,9 +598,34 @@ static void defaults(struct options *o)
 	o->blend = COMPOSE_MULTIPLY;
 }
 
+/* gdaldem's -combined, -multidirectional, -igor (or --variant) choose
+ * the method, with -m lambert (gdaldem hillshade's own) or without -m. */
+static int resolve_variant(struct options *o)
+{
+	if (!o->variant)
+		return 0;
+	if (o->has_method && strcmp(o->method, "lambert") != 0 &&
+	    strcmp(o->method, o->variant) != 0) {
+		error_set("%s is -m %s: not with -m %s", o->variant_flag, o->variant,
+		          o->method);
+		return -1;
+	}
+	o->method = o->variant;
+	return 0;
+}
+
 /* Options that make sense only together, checked once all are read. */
 static int check_combinations(const struct options *o)
 {
+	if (o->scale > 0 && (o->xscale > 0 || o->yscale > 0)) {
+		error_set("-s and -xscale/-yscale: choose one (as gdaldem)");
+		return -1;
+	}
+	if ((o->xscale > 0) != (o->yscale > 0)) {
+		error_set("%s: give -xscale and -yscale together (as gdaldem)",
+		          o->xscale > 0 ? "-xscale" : "-yscale");
+		return -1;
+	}
 	if (o->colormap && o->colormap2d) {
 		error_set("--colormap and --colormap2d: choose one");
 		return -1;
@@ -624,7 +744,7 @@ static char **join_windows(int *argc, char **argv, char ***values)
 
 enum opt_result opt_parse(int argc, char **argv, struct options *o)
 {
-	struct option longopts[2 * NOPT + 1];
+	struct option longopts[2 * NOPT + NFOREIGN + 1];
 	size_t n = 0;
 	char shorts[64] = ":";
 	defaults(o);
@@ -640,6 +760,10 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 			shorts[l + 2] = '\0';
 		}
 	}
+	size_t first_foreign = n;
+	for (size_t i = 0; i < NFOREIGN; i++)
+		longopts[n++] = (struct option){ foreign[i].name, no_argument, NULL,
+		                                 O_FOREIGN };
 	longopts[n] = (struct option){ 0 };
 	char **joined = join_windows(&argc, argv, &o->joined_values);
 	if (joined)
@@ -647,8 +771,16 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 	opterr = 0;
 	optind = 0;   /* 0, not 1: GNU getopt then forgets a previous scan's
 	               * position inside an argument (found by fuzzing) */
-	int c;
-	while ((c = getopt_long_only(argc, argv, shorts, longopts, NULL)) != -1) {
+	int c, li = -1;
+	while ((c = getopt_long_only(argc, argv, shorts, longopts, &li)) != -1) {
+		if (c == O_FOREIGN) {
+			const struct foreign *f = &foreign[li - first_foreign];
+			const char *bad = argv[optind - 1];
+			msg_error("%s%s is a %s option that exshade does not "
+			          "support%s%s", bad[1] == '-' ? "--" : "-", f->name,
+			          f->whose, f->hint ? ": " : "", f->hint ? f->hint : "");
+			return OPT_EXIT_USAGE;
+		}
 		if (c == O_HELP) {
 			print_help();
 			return OPT_EXIT_OK;
@@ -681,7 +813,7 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 	}
 	o->input = argv[optind];
 	o->output = rest == 2 ? argv[optind + 1] : NULL;
-	if (check_combinations(o) < 0) {
+	if (resolve_variant(o) < 0 || check_combinations(o) < 0) {
 		msg_error("%s", error_message());
 		return OPT_EXIT_USAGE;
 	}

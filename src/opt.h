@@ -11,6 +11,11 @@ struct options {
 	const char *smooth;
 	double azimuth, altitude, zfactor;
 	double scale;               /* 0: from the CRS */
+	double xscale, yscale;      /* -xscale, -yscale; 0: not given */
+	bool zt;                    /* -alg ZevenbergenThorne */
+	bool has_method;            /* -m given */
+	const char *variant;        /* the method a gdaldem flag names */
+	const char *variant_flag;   /* that flag, for messages */
 	double exaggeration;        /* a */
 	bool has_exaggeration;
 	int scales;                 /* b; 0: from the raster size */

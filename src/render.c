@@ -199,8 +199,9 @@ static void fill_rows(const struct region *r, int y, float *up, float *mid,
 	}
 }
 
-/* Horn's slopes of region row Y into s->zx, s->zy (NaN at nodata); rows
- * taken in order reuse the padded rows of the one before. */
+/* The slopes of region row Y (Horn's, or Zevenbergen and Thorne's) into
+ * s->zx, s->zy (NaN at nodata); rows taken in order reuse the padded rows
+ * of the one before. */
 static void slopes_row(const struct region *r, struct slopes *s, int y)
 {
 	const struct grid *g = &r->g;
@@ -220,14 +221,20 @@ static void slopes_row(const struct region *r, struct slopes *s, int y)
 	}
 	s->last = y;
 	float *up = s->up, *mid = s->mid, *down = s->down;
-	normals_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
-	            g->x0 + g->w == g->raster_w, j->zfactor / (8.0 * j->dx[Y]),
-	            j->zfactor / (8.0 * j->dy[Y]), s->zx, s->zy);
+	if (j->zt)
+		normals_zt_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
+		               g->x0 + g->w == g->raster_w,
+		               j->zfactor / (2.0 * j->dx[Y]),
+		               j->zfactor / (2.0 * j->dy[Y]), s->zx, s->zy);
+	else
+		normals_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
+		            g->x0 + g->w == g->raster_w, j->zfactor / (8.0 * j->dx[Y]),
+		            j->zfactor / (8.0 * j->dy[Y]), s->zx, s->zy);
 	normals_bound_slopes(s->zx, s->zy, g->w);
 	if (j->method->curved)
 		normals_curvature_row(up, mid, down, g->w, Y == 0, Y == H - 1,
 		                      g->x0 == 0, g->x0 + g->w == g->raster_w,
-		                      j->zfactor, j->dx[Y], j->dy[Y], s->hl);
+		                      j->zfactor, j->dx[Y], j->dy[Y], j->zt, s->hl);
 }
 
 static int region_open(struct region *r, const struct render_job *job,

@@ -35,6 +35,9 @@ struct render_job {
 	int w, h;                  /* the raster */
 	const double *dx, *dy;     /* ground spacing per raster row */
 	double zfactor;
+	/* The finest slopes by Zevenbergen and Thorne (gdaldem -alg
+	 * ZevenbergenThorne) instead of Horn (normals.h). */
+	bool zt;
 	const struct shade_method *method;
 	const struct smooth_method *smooth;
 	struct shade_params shade;

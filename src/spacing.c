@@ -1,6 +1,7 @@
 /* spacing.c - ground geometry (method.md section 1). */
 #include <math.h>
 #include <stdlib.h>
+#include <strings.h>
 
 #include <geodesic.h>
 
@@ -23,8 +24,44 @@ void spacing_geodesic_row(double a, double f, double lat, double dlon,
 	*dy = s12;
 }
 
+enum spacing_zunit spacing_vertical_unit(const char *unit, double *metres)
+{
+	static const struct {
+		const char *name;
+		enum spacing_zunit kind;
+		double metres;
+	} units[] = {
+		{ "m", SPACING_Z_METRE, 1.0 },
+		{ "metre", SPACING_Z_METRE, 1.0 },
+		{ "meter", SPACING_Z_METRE, 1.0 },
+		{ "ft", SPACING_Z_FOOT, 0.3048 },
+		{ "foot", SPACING_Z_FOOT, 0.3048 },
+		{ "feet", SPACING_Z_FOOT, 0.3048 },
+		{ "foot (International)", SPACING_Z_FOOT, 0.3048 },
+		{ "us-ft", SPACING_Z_US_FOOT, 1200.0 / 3937.0 },
+		{ "Foot_US", SPACING_Z_US_FOOT, 1200.0 / 3937.0 },
+		{ "US survey foot", SPACING_Z_US_FOOT, 1200.0 / 3937.0 },
+	};
+	*metres = 1.0;
+	if (!unit || !*unit)
+		return SPACING_Z_NONE;
+	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+		if (strcasecmp(unit, units[i].name) == 0) {
+			*metres = units[i].metres;
+			return units[i].kind;
+		}
+	return SPACING_Z_UNKNOWN;
+}
+
 struct spacing *spacing_new(const double gt[6], int height,
                             OGRSpatialReferenceH srs, double scale)
+{
+	return spacing_new_xy(gt, height, srs, scale, scale, NULL);
+}
+
+struct spacing *spacing_new_xy(const double gt[6], int height,
+                               OGRSpatialReferenceH srs, double xscale,
+                               double yscale, const char *zunit)
 {
 	struct spacing *s = calloc(1, sizeof *s);
 	if (s) {
@@ -37,12 +74,16 @@ struct spacing *spacing_new(const double gt[6], int height,
 		return NULL;
 	}
 	s->height = height;
+	s->zkind = spacing_vertical_unit(zunit, &s->zunit);
 	double pw = fabs(gt[1]), ph = fabs(gt[5]);
 	double cx = pw, cy = ph;
-	if (scale > 0) {
+	if (xscale > 0) {
 		s->kind = SPACING_SCALE;
-		cx = pw * scale;
-		cy = ph * scale;
+		s->xscale = xscale;
+		s->yscale = yscale;
+		s->zunit = 1.0;
+		cx = pw * xscale;
+		cy = ph * yscale;
 	} else if (srs && OSRIsGeographic(srs)) {
 		s->kind = SPACING_GEOGRAPHIC;
 		OGRErr e1 = OGRERR_NONE, e2 = OGRERR_NONE;
@@ -86,6 +127,7 @@ struct spacing *spacing_new(const double gt[6], int height,
 		cy = ph * s->unit;
 	} else {
 		s->kind = SPACING_NONE;
+		s->zunit = 1.0;
 	}
 	for (int r = 0; r < height; r++) {
 		s->dx[r] = cx;

@@ -12,18 +12,44 @@ enum spacing_kind {
 	SPACING_NONE,        /* no CRS, no -s: pixel units = vertical units */
 };
 
+/* The unit of the heights, from the band's unit type as GDAL 3.11's
+ * gdaldem reads it (case-insensitive). */
+enum spacing_zunit {
+	SPACING_Z_NONE,      /* no unit type: metres */
+	SPACING_Z_METRE,     /* m, metre, meter */
+	SPACING_Z_FOOT,      /* ft, foot, feet, foot (International): 0.3048 m */
+	SPACING_Z_US_FOOT,   /* us-ft, Foot_US, US survey foot: 1200/3937 m */
+	SPACING_Z_UNKNOWN,   /* anything else: metres (the caller warns) */
+};
+
 struct spacing {
 	enum spacing_kind kind;
 	int height;
 	double *dx, *dy;     /* per row, metres (or vertical units) */
 	double unit;         /* metres per CRS unit (projected) */
 	double a, f;         /* ellipsoid (geographic) */
+	double xscale, yscale; /* SPACING_SCALE: -s, or -xscale and -yscale */
+	/* The heights' unit and its length in metres, by which they are
+	 * multiplied to match dx and dy (ZUNIT; 1 with a scale, which relates
+	 * the units itself, or with no CRS, where pixel units are height
+	 * units: then ZKIND is still the band's, for --explain). */
+	enum spacing_zunit zkind;
+	double zunit;
 };
+
+/* The kind of the unit type UNIT (NULL as "") and its length in metres
+ * (1 for metres, none and unknown) in *METRES. */
+enum spacing_zunit spacing_vertical_unit(const char *unit, double *metres);
 
 /* Spacing for a north-up grid of HEIGHT rows with geotransform GT and
  * CRS SRS (may be NULL).  SCALE > 0 overrides the CRS as gdaldem's -s. */
 struct spacing *spacing_new(const double gt[6], int height,
                             OGRSpatialReferenceH srs, double scale);
+/* The same with gdaldem's -xscale and -yscale (both > 0, or both 0) and
+ * the band's unit type ZUNIT (may be NULL), which sets zkind and zunit. */
+struct spacing *spacing_new_xy(const double gt[6], int height,
+                               OGRSpatialReferenceH srs, double xscale,
+                               double yscale, const char *zunit);
 void spacing_free(struct spacing *s);
 
 /* One row of a geographic grid: at latitude LAT (degrees, the row's
