@@ -244,6 +244,8 @@ static void make_job(const struct options *o, struct dem *d,
 	shade_light(o->azimuth, o->altitude, p->l);
 	p->a = o->exaggeration;
 	p->eps = 1e-3;
+	if (sp->kind == SPACING_SCALE || sp->kind == SPACING_NONE)
+		p->aspect_x = sp->dx[0] / sp->dy[0];   /* gdaldem's -igor aspect */
 	p->b = o->scales ? o->scales
 	                 : plan_default_scales(d->width, d->height, o->sigma);
 	plan_weights(p->b, o->sigma, o->power, o->contrast, p->k);

@@ -138,7 +138,7 @@ static const struct opt_entry table[] = {
 	  O_COMPUTE_EDGES },
 	{ "Output", "-of", "FORMAT",
 	  "GTiff (default), COG, PNG ... any GDAL format that writes, or EXR",
-	  { "of" }, O_OF },
+	  { "of", "f" }, O_OF },
 	{ NULL, "-co", "NAME=VALUE", "creation option, repeatable",
 	  { "co" }, O_CO },
 	{ NULL, "-ot", "TYPE", "Byte (default), UInt16 or Float32 (EXR: always Float32)",

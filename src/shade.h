@@ -15,6 +15,10 @@ struct shade_params {
 	int b;                    /* number of smoothed scales */
 	double k[XS_MAX_SCALES + 1]; /* band weights k_0..k_b */
 	double eps;               /* guard of the projected light, 1e-3 */
+	/* -m igor under gdaldem's spacing rule (-s, -xscale/-yscale, no CRS):
+	 * dx / dy, and the aspect is gdaldem's, the direction of the raw
+	 * height differences (zx dx / dy, zy); 0 (or 1): the slopes' own. */
+	double aspect_x;
 };
 
 struct shade_method {

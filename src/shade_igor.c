@@ -20,8 +20,11 @@
  *   aspectDiff = atan2(|zx l_y - zy l_x|, zx l_x + zy l_y)
  * (cross and dot product): two transcendental calls per pixel (atan,
  * atan2), as gdaldem's.  gdaldem's aspect uses the raw height
- * differences, ignoring the pixel size; on square pixels (every raster
- * gdaldem handles with one -s) that is the same direction.
+ * differences, ignoring the pixel size; on square pixels that is the
+ * same direction.  Under gdaldem's own spacing rule (-s, -xscale and
+ * -yscale, or no CRS) on pixels that are not square, p->aspect_x = dx /
+ * dy turns (zx, zy) into the direction of the raw differences, as
+ * gdaldem's; with a CRS exshade keeps the slopes' own direction.
  *
  * Encoding: exshade writes Byte 1 + round(254 c), so gdaldem's 255 s is
  * matched by the affine map
@@ -39,7 +42,8 @@ static double igor_pixel(double zx, double zy, const struct shade_params *p)
 {
 	double lx = p->l[0], ly = p->l[1];
 	double slope = atan(sqrt(zx * zx + zy * zy)) * (180.0 / M_PI) / 90;
-	double diff = atan2(fabs(zx * ly - zy * lx), zx * lx + zy * ly);
+	double ax = p->aspect_x > 0 ? zx * p->aspect_x : zx;
+	double diff = atan2(fabs(ax * ly - zy * lx), ax * lx + zy * ly);
 	double s = 1.0 - slope * (1 - diff / M_PI);
 	return shade_gdaldem_c(255.0 * s);
 }

@@ -9,7 +9,7 @@ CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_reference.sh tests/cli_explain.sh tests/cli_options.sh \
 	tests/cli_tiles.sh tests/cli_pipes.sh tests/cli_hard.sh tests/cli_accuracy.sh \
 	tests/cli_colour.sh tests/cli_peers.sh tests/cli_extensions.sh \
-	tests/cli_curvature.sh
+	tests/cli_curvature.sh tests/cli_gdaldem.sh
 TESTS += $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/lib.sh
 check_DATA = samples/radial-hill.tif

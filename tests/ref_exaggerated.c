@@ -4,14 +4,17 @@
  * shading, written straight from the definitions, with the weight channel
  * always blurred.
  *
- *   ref_exaggerated DEM OUT.tif A B AZ ALT Z S SIGMA1 P K
+ *   ref_exaggerated DEM OUT.tif A B AZ ALT Z S SIGMA1 P K [ALG]
  *
- * S = 0 takes the spacing from the CRS.  OUT is a Byte GeoTIFF encoded as
+ * S = 0 takes the spacing from the CRS.  ALG is Horn (the default) or
+ * ZevenbergenThorne, the finest slopes of gdaldem -alg (from the same
+ * window: zx = (f - d) / (2 dx), zy = (b - h) / (2 dy)).  OUT is a Byte GeoTIFF encoded as
  * 1 + round(254 c), 0 for nodata.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gdal.h>
 #include <geodesic.h>
@@ -89,8 +92,13 @@ static void unit(const double *m[3], size_t j, double n[3])
 
 int main(int argc, char **argv)
 {
-	if (argc != 12) {
-		fprintf(stderr, "usage: ref_exaggerated DEM OUT A B AZ ALT Z S SIGMA1 P K\n");
+	if (argc != 12 && argc != 13) {
+		fprintf(stderr, "usage: ref_exaggerated DEM OUT A B AZ ALT Z S SIGMA1 P K [ALG]\n");
+		return 2;
+	}
+	int zt = argc == 13 && strcmp(argv[12], "ZevenbergenThorne") == 0;
+	if (argc == 13 && !zt && strcmp(argv[12], "Horn") != 0) {
+		fprintf(stderr, "ref_exaggerated: ALG is Horn or ZevenbergenThorne\n");
 		return 2;
 	}
 	double a = atof(argv[3]), az = atof(argv[5]) * M_PI / 180,
@@ -158,6 +166,10 @@ int main(int argc, char **argv)
 			             (v[0][0] + 2 * v[1][0] + v[2][0])) / (8 * dx[r]);
 			double zy = ((v[0][0] + 2 * v[0][1] + v[0][2]) -
 			             (v[2][0] + 2 * v[2][1] + v[2][2])) / (8 * dy[r]);
+			if (zt) {
+				zx = (v[1][2] - v[1][0]) / (2 * dx[r]);
+				zy = (v[0][1] - v[2][1]) / (2 * dy[r]);
+			}
 			m0[0][j] = -zx;
 			m0[1][j] = -zy;
 			m0[2][j] = 1;
