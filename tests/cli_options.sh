@@ -12,7 +12,7 @@ if command -v groff > /dev/null; then
 else
 	sed 's/\\-/-/g; s/\\f[BIRP]//g' "$MAN" > "$WORK/man"
 fi
-opts=$(grep -oE '^  +-[-a-z]+(, --[a-z0-9-]+)?' "$WORK/help" | tr ',' '\n' | tr -d ' ')
+opts=$(grep -oE '^  +-[-a-z_]+(, --[a-z0-9-]+)?' "$WORK/help" | tr ',' '\n' | tr -d ' ')
 [ -n "$opts" ] || bad "no options found in --help"
 for o in $opts; do
 	grep -qF -- "$o" "$WORK/man" && ok "man page documents $o" || bad "man page lacks $o"

@@ -13,8 +13,19 @@
  * render.c's slopes_row does: real neighbour rows where they exist, an
  * extrapolated row (2 edge - inner) beyond the first and last rows, the
  * row itself when there is only one. */
+static void grid_slopes_alg(const float *z, int w, int h, double dx,
+                            double dy, double zfactor, bool zt, double *zx,
+                            double *zy);
 static void grid_slopes(const float *z, int w, int h, double dx, double dy,
                         double zfactor, double *zx, double *zy)
+{
+	grid_slopes_alg(z, w, h, dx, dy, zfactor, false, zx, zy);
+}
+
+/* The same with Zevenbergen and Thorne's slopes when ZT. */
+static void grid_slopes_alg(const float *z, int w, int h, double dx,
+                            double dy, double zfactor, bool zt, double *zx,
+                            double *zy)
 {
 	size_t pw = (size_t)w + 2;
 	float *up = malloc(sizeof(float) * pw), *mid = malloc(sizeof(float) * pw),
@@ -41,9 +52,14 @@ static void grid_slopes(const float *z, int w, int h, double dx, double dy,
 		} else {
 			memcpy(down, mid, sizeof(float) * pw);
 		}
-		normals_row(up, mid, down, w, y == 0, y == h - 1, true, true,
-		            zfactor / (8.0 * dx), zfactor / (8.0 * dy),
-		            zx + (size_t)y * w, zy + (size_t)y * w);
+		if (zt)
+			normals_zt_row(up, mid, down, w, y == 0, y == h - 1, true, true,
+			               zfactor / (2.0 * dx), zfactor / (2.0 * dy),
+			               zx + (size_t)y * w, zy + (size_t)y * w);
+		else
+			normals_row(up, mid, down, w, y == 0, y == h - 1, true, true,
+			            zfactor / (8.0 * dx), zfactor / (8.0 * dy),
+			            zx + (size_t)y * w, zy + (size_t)y * w);
 	}
 	free(up);
 	free(mid);
@@ -327,8 +343,90 @@ static void case_padding(void)
 	         "with one column, NaN stays NaN");
 }
 
+/* Zevenbergen and Thorne (gdaldem -alg ZevenbergenThorne): exact on a
+ * plane at every pixel but the corners, where the corner rule makes the
+ * missing one of d, f the centre (zx = A/2); exact on the quadratic
+ * z = x^2 + x y - 2 y^2 inside (central differences: zx = 2x + y,
+ * zy = x - 4y); a NaN neighbour takes the centre value; the differences
+ * in single precision, as gdaldem takes them on float heights. */
+static void case_zt(void)
+{
+	enum { W = 6, H = 5 };
+	float z[W * H];
+	double zx[W * H], zy[W * H];
+	const double A = 3, B = -2, dx = 2, dy = 0.5, zf = 1.5;
+	for (int r = 0; r < H; r++)
+		for (int c = 0; c < W; c++)
+			z[r * W + c] = (float)(A * c * dx + B * (-r * dy) + 7);
+	grid_slopes_alg(z, W, H, dx, dy, zf, true, zx, zy);
+	CASE_BEGIN();
+	for (int r = 0; r < H; r++)
+		for (int c = 0; c < W; c++) {
+			double ex = zf * A * (is_corner(r, c, W, H) ? 0.5 : 1.0);
+			if (!CHECK_NEAR(zx[r * W + c], ex, 1e-12) ||
+			    !CHECK_NEAR(zy[r * W + c], zf * B, 1e-12)) {
+				printf("#     at row %d col %d\n", r, c);
+				r = H;
+				break;
+			}
+		}
+	CASE_END("ZT slopes of a plane: exact, zx halved at the 4 corners");
+
+	CASE_BEGIN();
+	for (int r = 0; r < H; r++)
+		for (int c = 0; c < W; c++) {
+			double x = (c - 2) * dx, y = (2 - r) * dy;
+			z[r * W + c] = (float)(x * x + x * y - 2 * y * y);
+		}
+	grid_slopes_alg(z, W, H, dx, dy, 1, true, zx, zy);
+	for (int r = 1; r < H - 1; r++)
+		for (int c = 1; c < W - 1; c++) {
+			double x = (c - 2) * dx, y = (2 - r) * dy;
+			CHECK_NEAR(zx[r * W + c], 2 * x + y, 1e-12);
+			CHECK_NEAR(zy[r * W + c], x - 4 * y, 1e-12);
+		}
+	/* first row, column 2: b extrapolated, zy = (e - h) / dy */
+	CHECK_NEAR(zy[0 * W + 2], (z[0 * W + 2] - z[1 * W + 2]) / dy, 1e-12);
+	/* left column, row 2: d extrapolated, zx = (f - e) / dx */
+	CHECK_NEAR(zx[2 * W + 0], (z[2 * W + 1] - z[2 * W + 0]) / dx, 1e-12);
+	CASE_END("ZT on a quadratic: exact central differences inside, "
+	         "one-sided differences on the edges");
+
+	CASE_BEGIN();
+	enum { N = 4 };
+	float q[N * N];
+	double qx[N * N], qy[N * N];
+	for (int r = 0; r < N; r++)
+		for (int c = 0; c < N; c++)
+			q[r * N + c] = (float)(3 * c - 2 * r + 10);
+	q[1 * N + 1] = NAN;
+	grid_slopes_alg(q, N, N, 1.0, 1.0, 1.0, true, qx, qy);
+	CHECK_NAN(qx[1 * N + 1]);
+	CHECK_NAN(qy[1 * N + 1]);
+	/* (1,2): d is the hole -> e = 14: zx = (15 - 14) / 2 */
+	CHECK_NEAR(qx[1 * N + 2], 1.5, 1e-12);
+	CHECK_NEAR(qy[1 * N + 2], 2.0, 1e-12);
+	/* (2,1): b is the hole -> e = 9: zy = (9 - 7) / 2 */
+	CHECK_NEAR(qx[2 * N + 1], 3.0, 1e-12);
+	CHECK_NEAR(qy[2 * N + 1], 1.0, 1e-12);
+	CASE_END("ZT nodata: a NaN neighbour takes the centre value, a NaN "
+	         "centre gives NaN slopes");
+
+	CASE_BEGIN();
+	/* 1e8 - 1 is not a float: gdaldem's float difference gives 1e8 */
+	const float row[3] = { 1.0f, 5.0f, 1e8f };
+	double rx[3], ry[3];
+	grid_slopes_alg(row, 3, 1, 1.0, 1.0, 1.0, true, rx, ry);
+	CHECK_NEAR(rx[1], 1e8 / 2, 0);
+	double win[9] = { 0, 0, 0, 1, 5, 1e8, 0, 0, 0 }, wx, wy;
+	normals_zt(win, 0.5, 0.5, &wx, &wy);
+	CHECK_NEAR(wx, 1e8 / 2, 0);
+	CASE_END("ZT differences in single precision, as gdaldem's on floats");
+}
+
 int main(void)
 {
+	case_zt();
 	/* rising east and north, unequal spacings */
 	case_plane(3, 2, 5, 5, 4, 2.0, 0.5, 1.0);
 	/* falling east, falling north (rising south), z factor */

@@ -336,10 +336,82 @@ static void case_spacing_new(void)
 		OSRDestroySpatialReference(wgs);
 }
 
+/* The heights' unit from the band's unit type, as GDAL 3.11's gdaldem
+ * reads it, and when spacing_new_xy applies it. */
+static void case_vertical_unit(void)
+{
+	static const struct {
+		const char *unit;
+		enum spacing_zunit kind;
+		double metres;
+	} u[] = {
+		{ NULL, SPACING_Z_NONE, 1 }, { "", SPACING_Z_NONE, 1 },
+		{ "m", SPACING_Z_METRE, 1 }, { "metre", SPACING_Z_METRE, 1 },
+		{ "Meter", SPACING_Z_METRE, 1 }, { "ft", SPACING_Z_FOOT, 0.3048 },
+		{ "FOOT", SPACING_Z_FOOT, 0.3048 }, { "feet", SPACING_Z_FOOT, 0.3048 },
+		{ "foot (International)", SPACING_Z_FOOT, 0.3048 },
+		{ "us-ft", SPACING_Z_US_FOOT, 1200.0 / 3937 },
+		{ "Foot_US", SPACING_Z_US_FOOT, 1200.0 / 3937 },
+		{ "US survey foot", SPACING_Z_US_FOOT, 1200.0 / 3937 },
+		{ "furlong", SPACING_Z_UNKNOWN, 1 }, { "meters", SPACING_Z_UNKNOWN, 1 },
+	};
+	CASE_BEGIN();
+	for (size_t i = 0; i < sizeof u / sizeof u[0]; i++) {
+		double m = -1;
+		CHECK_INT(spacing_vertical_unit(u[i].unit, &m), u[i].kind);
+		CHECK_NEAR(m, u[i].metres, 1e-15);
+	}
+	CASE_END("vertical units: m, metre, meter; ft, foot, feet, foot "
+	         "(International) = 0.3048 m; us-ft, Foot_US, US survey foot = "
+	         "1200/3937 m; case-insensitive; anything else unknown");
+
+	const double gt[6] = { 500000, 30, 0, 4100000, 0, -20 };
+	struct spacing *s;
+	CASE_BEGIN();
+	OGRSpatialReferenceH utm = epsg(32633);
+	CHECK(utm != NULL, "EPSG:32633");
+	if (utm) {
+		s = spacing_new_xy(gt, 2, utm, 0, 0, "ft");
+		if (CHECK(s != NULL, "spacing_new_xy failed")) {
+			CHECK_INT(s->zkind, SPACING_Z_FOOT);
+			CHECK_NEAR(s->zunit, 0.3048, 0);
+			check_constant(s, 2, 30, 20, 1e-12);
+			spacing_free(s);
+		}
+		s = spacing_new_xy(gt, 2, utm, 0, 0, "furlong");
+		if (CHECK(s != NULL, "spacing_new_xy failed")) {
+			CHECK_INT(s->zkind, SPACING_Z_UNKNOWN);
+			CHECK_NEAR(s->zunit, 1, 0);
+			spacing_free(s);
+		}
+		s = spacing_new_xy(gt, 2, utm, 2, 3, "us-ft");
+		if (CHECK(s != NULL, "spacing_new_xy failed")) {
+			CHECK_INT(s->kind, SPACING_SCALE);
+			CHECK_INT(s->zkind, SPACING_Z_US_FOOT);
+			CHECK_NEAR(s->zunit, 1, 0);
+			CHECK_NEAR(s->xscale, 2, 0);
+			CHECK_NEAR(s->yscale, 3, 0);
+			check_constant(s, 2, 60, 60, 1e-12);
+			spacing_free(s);
+		}
+		OSRDestroySpatialReference(utm);
+	}
+	s = spacing_new_xy(gt, 2, NULL, 0, 0, "ft");
+	if (CHECK(s != NULL, "spacing_new_xy failed")) {
+		CHECK_INT(s->kind, SPACING_NONE);
+		CHECK_NEAR(s->zunit, 1, 0);
+		spacing_free(s);
+	}
+	CASE_END("spacing_new_xy: the band's unit converts the heights with a "
+	         "CRS and no scale; -xscale/-yscale set dx, dy apart and the "
+	         "unit is not used; nor without a CRS");
+}
+
 int main(void)
 {
 	case_published();
 	case_sphere();
 	case_spacing_new();
+	case_vertical_unit();
 	return unit_exit();
 }
