@@ -4,14 +4,17 @@
  * shading, written straight from the definitions, with the weight channel
  * always blurred.
  *
- *   ref_exaggerated DEM OUT.tif A B AZ ALT Z S SIGMA1 P K
+ *   ref_exaggerated DEM OUT.tif A B AZ ALT Z S SIGMA1 P K [ALG]
  *
  * S = 0 takes the spacing from the CRS.  SIGMA1 is in pixels of the
  * reference spacing, or a ground width with a unit (90m, 1.5km, 100ft).
  * The smoothing is round on the ground (method.md 3b): per output row,
  * the rows around it blurred along y with that row's width, then the row
  * along x with its own, pixels taken as at least 1/8 as wide as they are
- * tall and as tall as wide (exshade's pole cap).  OUT is a Byte GeoTIFF encoded as
+ * tall and as tall as wide (exshade's pole cap).  ALG is Horn (the
+ * default) or ZevenbergenThorne, the finest slopes of gdaldem -alg (from
+ * the same window: zx = (f - d) / (2 dx), zy = (b - h) / (2 dy)).  OUT is
+ * a Byte GeoTIFF encoded as
  * 1 + round(254 c), 0 for nodata.
  */
 #include <math.h>
@@ -107,8 +110,13 @@ static void unit(const double *m[3], size_t j, double n[3])
 
 int main(int argc, char **argv)
 {
-	if (argc != 12) {
-		fprintf(stderr, "usage: ref_exaggerated DEM OUT A B AZ ALT Z S SIGMA1 P K\n");
+	if (argc != 12 && argc != 13) {
+		fprintf(stderr, "usage: ref_exaggerated DEM OUT A B AZ ALT Z S SIGMA1 P K [ALG]\n");
+		return 2;
+	}
+	int zt = argc == 13 && strcmp(argv[12], "ZevenbergenThorne") == 0;
+	if (argc == 13 && !zt && strcmp(argv[12], "Horn") != 0) {
+		fprintf(stderr, "ref_exaggerated: ALG is Horn or ZevenbergenThorne\n");
 		return 2;
 	}
 	char *suffix;
@@ -199,6 +207,10 @@ int main(int argc, char **argv)
 			             (v[0][0] + 2 * v[1][0] + v[2][0])) / (8 * dx[r]);
 			double zy = ((v[0][0] + 2 * v[0][1] + v[0][2]) -
 			             (v[2][0] + 2 * v[2][1] + v[2][2])) / (8 * dy[r]);
+			if (zt) {
+				zx = (v[1][2] - v[1][0]) / (2 * dx[r]);
+				zy = (v[0][1] - v[2][1]) / (2 * dy[r]);
+			}
 			m0[0][j] = -zx;
 			m0[1][j] = -zy;
 			m0[2][j] = 1;
