@@ -78,7 +78,7 @@ bench: all $(check_PROGRAMS)
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
 	tests/bench/tune tests/bench/targets tests/bench/ground \
-	doc/pictures.sh
+	doc/pictures.sh doc/tables.sh doc/tint-jacksboro.txt
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about
 # 20 times the plain run).  Build without --enable-asan first: the two

@@ -9,6 +9,7 @@
 #include <strings.h>
 
 #include <cpl_string.h>
+#include <gdal.h>
 
 #include "compose.h"
 #include "exshade.h"
@@ -139,7 +140,8 @@ static const struct opt_entry table[] = {
 	  "accepted: the edges are always computed", { "compute_edges" },
 	  O_COMPUTE_EDGES },
 	{ "Output", "-of", "FORMAT",
-	  "GTiff (default), COG, PNG ... any GDAL format that writes, or EXR",
+	  "GTiff, COG, PNG ... any GDAL format that writes, or EXR (default: from "
+	  "OUTPUT's extension, GTiff for .tif or none)",
 	  { "of", "f" }, O_OF },
 	{ NULL, "-co", "NAME=VALUE", "creation option, repeatable",
 	  { "co" }, O_CO },
@@ -480,6 +482,7 @@ static int take(int id, const char *arg, struct options *o)
 		return opt_integer("-b", arg, 1, 1000000, &o->band);
 	case O_OF:
 		o->format = arg;
+		o->has_format = true;
 		return 0;
 	case O_CO:
 		if (!strchr(arg, '=')) {
@@ -661,6 +664,38 @@ static int resolve_variant(struct options *o)
 	}
 	o->method = o->variant;
 	return 0;
+}
+
+/* Without -of, the format follows OUTPUT's extension, as gdaldem's:
+ * GTiff for none, .tif and .tiff (and standard output), EXR for .exr,
+ * else the first GDAL raster driver that writes and lists the extension;
+ * none: GTiff, with a warning. */
+static const char *format_for(const char *path)
+{
+	const char *base = strrchr(path, '/');
+	const char *dot = strrchr(base ? base + 1 : path, '.');
+	if (strcmp(path, "-") == 0 || !dot || !dot[1] ||
+	    strcasecmp(dot + 1, "tif") == 0 || strcasecmp(dot + 1, "tiff") == 0)
+		return "GTiff";
+	const char *ext = dot + 1;
+	if (strcasecmp(ext, "exr") == 0)
+		return "EXR";
+	for (int i = 0; i < GDALGetDriverCount(); i++) {
+		GDALDriverH drv = GDALGetDriver(i);
+		if (!GDALGetMetadataItem(drv, GDAL_DCAP_RASTER, NULL) ||
+		    (!GDALGetMetadataItem(drv, GDAL_DCAP_CREATE, NULL) &&
+		     !GDALGetMetadataItem(drv, GDAL_DCAP_CREATECOPY, NULL)))
+			continue;
+		const char *exts = GDALGetMetadataItem(drv, GDAL_DMD_EXTENSIONS, NULL);
+		char **list = CSLTokenizeString(exts ? exts : "");
+		bool hit = CSLFindString(list, ext) >= 0;   /* case-insensitive */
+		CSLDestroy(list);
+		if (hit)
+			return GDALGetDriverShortName(drv);
+	}
+	msg_warning("no GDAL format writes '.%s' files: writing GTiff (give -of "
+	            "to choose)", ext);
+	return "GTiff";
 }
 
 /* Options that make sense only together, checked once all are read. */
@@ -862,6 +897,8 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 	}
 	o->input = argv[optind];
 	o->output = rest == 2 ? argv[optind + 1] : NULL;
+	if (!o->has_format && !o->tune && o->output)
+		o->format = format_for(o->output);
 	if (resolve_variant(o) < 0 || check_combinations(o) < 0) {
 		msg_error("%s", error_message());
 		return OPT_EXIT_USAGE;

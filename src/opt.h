@@ -39,6 +39,7 @@ struct options {
 	double focus_radius;        /* ground units; 0: default */
 	bool has_type;              /* -ot given */
 	const char *format;
+	bool has_format;            /* -of given (else from OUTPUT's name) */
 	char **create_options;      /* CSL list, owned */
 	GDALDataType type;
 	bool quiet, explain;

@@ -73,6 +73,27 @@ expect_error "-multidirectional with -m exaggerated" 2 \
 	-- -m exaggerated -multidirectional "$D" "$WORK/o.tif"
 [ ! -e "$WORK/o.tif" ] && ok "no output from a refused command line" || bad "a refused command line wrote output"
 
+# ---- without -of the format follows OUTPUT's extension, as gdaldem's.
+fmt() { gdalinfo "$1" 2> /dev/null | sed -n 's/^Driver: \([^/]*\)\/.*/\1/p'; }
+"$EXSHADE" -q -m lambert "$WORK/hill16.tif" "$WORK/x.png" &&
+	gdaldem hillshade -q -compute_edges "$WORK/hill16.tif" "$WORK/g.png" > /dev/null 2>&1
+[ "$(fmt "$WORK/x.png")" = PNG ] && ok "out.png without -of is a PNG" ||
+	bad "out.png without -of is $(fmt "$WORK/x.png")"
+check "out.png = gdaldem's out.png" "$TOOLS/rastercmp" -m -e 0 "$WORK/g.png" "$WORK/x.png"
+"$EXSHADE" -q -m lambert "$WORK/hill16.tif" "$WORK/x.img"
+[ "$(fmt "$WORK/x.img")" = HFA ] && ok "out.img without -of is HFA (Erdas Imagine)" ||
+	bad "out.img without -of is $(fmt "$WORK/x.img")"
+"$EXSHADE" -q -m lambert "$WORK/hill16.tif" "$WORK/x.TIFF"
+[ "$(fmt "$WORK/x.TIFF")" = GTiff ] && ok "out.TIFF without -of is a GeoTIFF" ||
+	bad "out.TIFF without -of is $(fmt "$WORK/x.TIFF")"
+"$EXSHADE" -q -m lambert -of GTiff "$WORK/hill16.tif" "$WORK/y.png"
+[ "$(fmt "$WORK/y.png")" = GTiff ] && ok "-of GTiff wins over the extension" ||
+	bad "-of GTiff out.png is $(fmt "$WORK/y.png")"
+"$EXSHADE" -q -m lambert "$WORK/hill16.tif" "$WORK/x.foo" 2> "$WORK/err"
+[ "$(fmt "$WORK/x.foo")" = GTiff ] && grep -q "^exshade: warning: no GDAL format writes '.foo' files" "$WORK/err" &&
+	ok "an extension no driver lists: GTiff, with a warning" ||
+	bad "out.foo: $(fmt "$WORK/x.foo"), $(cat "$WORK/err")"
+
 # ---- the flags choose the methods; the long names of gdal raster
 # hillshade are aliases; -compute_edges changes nothing.
 same_file() { # NAME A B
