@@ -16,7 +16,7 @@ for alg in shade colour2d tint; do
 done
 qp help exshade:shade > "$WORK/help" 2>&1
 missing=
-for p in INPUT OUTPUT METHOD BAND AZIMUTH ALTITUDE ZFACTOR SCALE EXAGGERATION \
+for p in INPUT OUTPUT METHOD BAND AZIMUTH ALTITUDE ZFACTOR ALG SCALE EXAGGERATION \
 	SCALES POWER SIGMA CONTRAST SMOOTH PRINCIPAL FOCUS FOCUS_RADIUS OUTPUT_TYPE \
 	CREATION_OPTIONS; do
 	grep -q "^$p:" "$WORK/help" || missing="$missing $p"
@@ -52,7 +52,7 @@ same "sample, PNG output" "$S" shade "" "-of PNG" png
 same "sample, alpha, Float32" "$S" shade "ALPHA=true OUTPUT_TYPE=Float32" "-alpha -ot Float32"
 same "sample, gooch colour map" "$S" shade "COLORMAP=gooch" "--colormap gooch"
 same "sample, explicit defaults pass nothing" "$S" shade \
-	"METHOD=exaggerated AZIMUTH=315 ALTITUDE=45 ZFACTOR=1 SCALE=0 SCALES=0 POWER=-0.5 SIGMA=1 CONTRAST=1 SMOOTH=pyramid PRINCIPAL=0 OUTPUT_TYPE=Byte BAND=1" ""
+	"METHOD=exaggerated AZIMUTH=315 ALTITUDE=45 ZFACTOR=1 SCALE=0 SCALES=0 POWER=-0.5 SIGMA=1 CONTRAST=1 SMOOTH=pyramid PRINCIPAL=0 OUTPUT_TYPE=Byte BAND=1 ALG=Horn" ""
 
 if [ -d "$SHARED_DATA" ]; then
 	N43="$SHARED_DATA/n43.tif"
@@ -61,6 +61,8 @@ if [ -d "$SHARED_DATA" ]; then
 	same "n43, every shading option" "$N43" shade \
 		"AZIMUTH=280.5 ALTITUDE=35 ZFACTOR=2 EXAGGERATION=12 SCALES=6 POWER=-1 SIGMA=1.5 CONTRAST=2 SMOOTH=exact PRINCIPAL=1e-4 OUTPUT_TYPE=UInt16 CREATION_OPTIONS=COMPRESS=DEFLATE\|PREDICTOR=2" \
 		"-az 280.5 -alt 35 -z 2 -a 12 -n 6 -p -1 --sigma 1.5 --contrast 2 --smooth exact --principal 1e-4 -ot UInt16 -co COMPRESS=DEFLATE -co PREDICTOR=2"
+	same "n43, Zevenbergen-Thorne, sigma on the ground" "$N43" shade \
+		"ALG=ZevenbergenThorne SIGMA=120m METHOD=exaggerated" "-alg ZevenbergenThorne --sigma 120m"
 	same "n43, scale and focus (a point in EPSG:4326)" "$N43" shade \
 		"SCALE=111120 FOCUS='-79.5,43.4 [EPSG:4326]' FOCUS_RADIUS=20000" \
 		"-s 111120 --focus -79.5,43.4 --focus-radius 20000"

@@ -19,6 +19,7 @@ dialog, so its error message (and its limits) are the ones the user sees.
 METHODS = ('exaggerated', 'toon', 'cosine', 'lambert', 'multidirectional',
            'combined', 'igor', 'curvature')
 SMOOTHINGS = ('pyramid', 'exact')
+GRADIENTS = ('Horn', 'ZevenbergenThorne')
 OUTPUT_TYPES = ('Byte', 'UInt16', 'Float32')
 COLORMAPS = ('gray', 'gamma', 'gooch')
 COLORMAPS_2D = ('duotone', 'gray2d')
@@ -68,7 +69,12 @@ OPTIONS = [
            '(default 45).', default=45),
     Option('ZFACTOR', '-z', 'number', 'Z factor (vertical exaggeration)',
            'Vertical exaggeration: heights are multiplied by F, > 0 '
-           '(default 1). Use 0.3048 for heights in feet.', default=1),
+           '(default 1). Heights in feet need nothing: the band\'s unit (ft, '
+           'us-ft) converts them to the CRS\'s unit.', default=1),
+    Option('ALG', '-alg', 'enum', 'Gradient algorithm',
+           'Slopes of the finest normals: Horn (the default, 3x3) or '
+           'ZevenbergenThorne (4 neighbours), as gdaldem -alg; for every '
+           'method.', default='Horn', choices=GRADIENTS, advanced=True),
     Option('SCALE', '-s', 'number',
            'Scale (ratio of vertical units to horizontal), 0 for automatic',
            'Horizontal units times F give vertical units, as in gdaldem, '
@@ -89,9 +95,13 @@ OPTIONS = [
     Option('POWER', '-p', 'number', 'Power p of the band weights',
            'Power P: the band weights k_i are proportional to sigma_i^P, '
            '-10..10 (default -0.5).', default=-0.5, advanced=True),
-    Option('SIGMA', '--sigma', 'number', 'Finest smoothing width sigma1 (pixels)',
-           'Finest smoothing width sigma1, in pixels, > 0 and at most 1e6 '
-           '(default 1).', default=1, advanced=True),
+    Option('SIGMA', '--sigma', 'string',
+           'Finest smoothing width sigma1 (pixels, or a ground width: 30m, 1.5km)',
+           'Finest smoothing width sigma1: a width on the ground with its '
+           'unit (30m, 1.5km, 100ft), or a bare number of pixels of the finer '
+           'direction of the raster\'s centre row (default 1). The smoothing '
+           'is round on the ground whatever the pixels. See Smoothing round '
+           'on the ground.', default='1', advanced=True),
     Option('CONTRAST', '--contrast', 'number', 'Contrast K (sum of the band weights)',
            'Sum K of the band weights k_0 .. k_b, 0..1e9 (default 1; beyond '
            'some tens, every term is saturated anyway).', default=1,
@@ -164,7 +174,7 @@ OPTIONS = [
 BY_KEY = {o.key: o for o in OPTIONS}
 
 # The options of every algorithm, after its own ones.
-SHADING = ['METHOD', 'BAND', 'AZIMUTH', 'ALTITUDE', 'ZFACTOR', 'SCALE',
+SHADING = ['METHOD', 'BAND', 'AZIMUTH', 'ALTITUDE', 'ZFACTOR', 'ALG', 'SCALE',
            'EXAGGERATION', 'SCALES', 'POWER', 'SIGMA', 'CONTRAST', 'SMOOTH',
            'PRINCIPAL', 'FOCUS', 'FOCUS_RADIUS']
 OUTPUT = ['ALPHA', 'OUTPUT_TYPE', 'CREATION_OPTIONS', 'EXTRA']
