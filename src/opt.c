@@ -669,7 +669,8 @@ static int resolve_variant(struct options *o)
 /* Without -of, the format follows OUTPUT's extension, as gdaldem's:
  * GTiff for none, .tif and .tiff (and standard output), EXR for .exr,
  * else the first GDAL raster driver that writes and lists the extension;
- * none: GTiff, with a warning. */
+ * none (a temporary's suffix, a folder's dot): GTiff, as without -of
+ * before. */
 static const char *format_for(const char *path)
 {
 	const char *base = strrchr(path, '/');
@@ -693,8 +694,6 @@ static const char *format_for(const char *path)
 		if (hit)
 			return GDALGetDriverShortName(drv);
 	}
-	msg_warning("no GDAL format writes '.%s' files: writing GTiff (give -of "
-	            "to choose)", ext);
 	return "GTiff";
 }
 

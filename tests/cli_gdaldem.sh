@@ -90,8 +90,8 @@ check "out.png = gdaldem's out.png" "$TOOLS/rastercmp" -m -e 0 "$WORK/g.png" "$W
 [ "$(fmt "$WORK/y.png")" = GTiff ] && ok "-of GTiff wins over the extension" ||
 	bad "-of GTiff out.png is $(fmt "$WORK/y.png")"
 "$EXSHADE" -q -m lambert "$WORK/hill16.tif" "$WORK/x.foo" 2> "$WORK/err"
-[ "$(fmt "$WORK/x.foo")" = GTiff ] && grep -q "^exshade: warning: no GDAL format writes '.foo' files" "$WORK/err" &&
-	ok "an extension no driver lists: GTiff, with a warning" ||
+[ "$(fmt "$WORK/x.foo")" = GTiff ] && [ ! -s "$WORK/err" ] &&
+	ok "an extension no driver lists: GTiff, nothing said" ||
 	bad "out.foo: $(fmt "$WORK/x.foo"), $(cat "$WORK/err")"
 
 # ---- the flags choose the methods; the long names of gdal raster
