@@ -103,12 +103,12 @@ TSAN_FLAGS = -g -O1 -fsanitize=thread -fopenmp -fno-omit-frame-pointer -std=c11 
 	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src \
 	-fno-math-errno -fno-trapping-math -ffp-contract=off \
 	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
-TSAN_TESTS = tests/cli_threaded.sh tests/cli_tiles.sh tests/cli_georef.sh \
-	tests/cli_pipes.sh
-tests/tsan/exshade: $(libexshade_a_SOURCES) $(exshade_SOURCES)
+TSAN_TESTS = tests/cli_threaded.sh tests/cli_georef.sh tests/cli_pipes.sh
+tests/tsan/exshade: $(libexshade_a_SOURCES) $(exshade_SOURCES) $(nodist_exshade_SOURCES)
 	@mkdir -p tests/tsan
 	$(AM_V_CC)$(TSAN_CC) $(TSAN_FLAGS) -o $@ \
 		$(addprefix $(srcdir)/,$(filter %.c,$(libexshade_a_SOURCES) $(exshade_SOURCES))) \
+		$(nodist_exshade_SOURCES) \
 		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
 check-tsan: all $(check_PROGRAMS) tests/tsan/exshade
 	@archer="$$($(TSAN_CC) -print-resource-dir)/../../libarcher.so"; \

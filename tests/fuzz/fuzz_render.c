@@ -56,7 +56,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t size)
 	while (shade_methods[nm])
 		nm++;
 	const struct shade_method *m = shade_methods[d[2] % nm];
-	const struct smooth_method *sm = smooth_methods[d[3] % 3];
+	int nsm = 0;
+	while (smooth_methods[nsm])
+		nsm++;
+	const struct smooth_method *sm = smooth_methods[d[3] % nsm];
 	double a = d[4] == 255 ? 1e6 : d[4] / 4.0;
 	int b = 1 + d[5] % XS_MAX_SCALES;
 	double sigma1 = 0.25 + d[6] / 16.0, power = (d[7] - 128) / 12.8;
