@@ -134,7 +134,11 @@ int main(int argc, char **argv)
 	size_t n = (size_t)W * H;
 	Z = malloc(n * sizeof(double));
 	GDALRasterBandH band = GDALGetRasterBand(ds, 1);
-	GDALRasterIO(band, GF_Read, 0, 0, W, H, Z, W, H, GDT_Float64, 0, 0);
+	if (GDALRasterIO(band, GF_Read, 0, 0, W, H, Z, W, H, GDT_Float64, 0, 0) !=
+	    CE_None) {
+		fprintf(stderr, "ref_exaggerated: cannot read %s\n", argv[1]);
+		return 1;
+	}
 	int has;
 	double nd = GDALGetRasterNoDataValue(band, &has);
 	for (size_t i = 0; i < n; i++)
@@ -272,8 +276,11 @@ int main(int argc, char **argv)
 	GDALSetGeoTransform(o, gt);
 	GDALSetProjection(o, wkt);
 	GDALSetRasterNoDataValue(GDALGetRasterBand(o, 1), 0);
-	GDALRasterIO(GDALGetRasterBand(o, 1), GF_Write, 0, 0, W, H, out, W, H,
-	             GDT_Byte, 0, 0);
+	if (GDALRasterIO(GDALGetRasterBand(o, 1), GF_Write, 0, 0, W, H, out, W, H,
+	                 GDT_Byte, 0, 0) != CE_None) {
+		fprintf(stderr, "ref_exaggerated: cannot write %s\n", argv[2]);
+		return 1;
+	}
 	GDALClose(o);
 	GDALClose(ds);
 	return 0;
