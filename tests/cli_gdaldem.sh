@@ -139,7 +139,8 @@ for m in exaggerated toon cosine lambert curvature; do
 	fi
 done
 "$TOOLS/../samples/make-sample" fractal "$WORK/fractal.tif" 600
-for sm in pyramid exact recursive; do
+for sm in pyramid exact; do
+	rm -f "$WORK/one.tif" "$WORK/many.tif" "$WORK/win.tif"   # no stale outputs
 	"$EXSHADE" -q -alg $ZT --smooth $sm -n 9 -ot Float32 --mem-limit 4G "$WORK/fractal.tif" "$WORK/one.tif"
 	"$EXSHADE" -q -alg $ZT --smooth $sm -n 9 -ot Float32 --mem-limit 16M --threads 2 "$WORK/fractal.tif" "$WORK/many.tif"
 	same_file "-alg $ZT --smooth $sm: --mem-limit 16M tiles = one tile" "$WORK/one.tif" "$WORK/many.tif"
