@@ -112,6 +112,12 @@ else
 fi
 
 # The provider's setting: exshade off PATH, its path in the settings.
+# An installed exshade beside the shell's tools (the package's
+# /usr/bin/exshade) cannot be taken off PATH without them: then skip.
+installed=$(command -v grep | sed 's|/grep$||')
+if [ -x "$installed/exshade" ]; then
+	echo "skip: an exshade is installed in $installed, beside grep and sed: the off-PATH cases need a PATH without it"
+else
 PATH_SAVED=$PATH
 PATH=$(echo "$PATH" | tr ':' '\n' | while read -r d; do
 	[ -x "$d/exshade" ] || printf '%s:' "$d"; done)
@@ -131,4 +137,5 @@ else
 	bad "the EXSHADE_PATH setting: not used:"; sed 's/^/    /' "$WORK/qp.out"
 fi
 PATH=$PATH_SAVED
+fi
 finish
