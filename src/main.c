@@ -587,14 +587,7 @@ static int run(const struct options *o)
 	int rendered;
 	while ((rendered = render_to(&job, &sink, win, ow, oh, nbands, &ticks)) ==
 	       1) {
-		if (ticks >= 0 && ticks < 40)
-			fputc('\n', stderr);
-		ticks = -1;
-		msg_warning("%s: slopes up to %.3g (a spike, or a nodata value not "
-		            "declared as such?), near which --smooth %s would "
-		            "differ from the reference by several levels: rendering "
-		            "with --smooth exact", o->input, steepest,
-		            job.smooth->name);
+		msg_steep_fallback(o->input, steepest, job.smooth->name, &ticks);
 		output_abort(out);
 		if (!(out = output_open(&spec)))
 			goto fail;

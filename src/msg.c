@@ -46,6 +46,18 @@ static void gdal_handler(CPLErr level, CPLErrorNum num, const char *text)
 	 * core function that sees the failure reports it, once, in context. */
 }
 
+void msg_steep_fallback(const char *input, double slope, const char *smooth,
+                        int *ticks)
+{
+	if (*ticks >= 0 && *ticks < 40)
+		fputc('\n', stderr);
+	*ticks = -1;
+	msg_warning("%s: slopes up to %.3g (a spike, or a nodata value not "
+	            "declared as such?), near which --smooth %s would differ "
+	            "from the reference by several levels: rendering with "
+	            "--smooth exact", input, slope, smooth);
+}
+
 void msg_init(void)
 {
 	CPLSetErrorHandler(gdal_handler);

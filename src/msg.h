@@ -16,6 +16,11 @@ void msg_init(void);
 void msg_set_quiet(bool quiet);
 void msg_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void msg_warning(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* The warning that a render with SMOOTH stopped at a slope of SLOPE and
+ * is made again with exact; ends a progress line TICKS left open and
+ * sets *TICKS to -1 (progress starts again). */
+void msg_steep_fallback(const char *input, double slope, const char *smooth,
+                        int *ticks);
 /* GDAL-style "0...10...20..." progress on stderr; a GDALProgressFunc. */
 /* The stage sums of timing.h, as one line, for a run of WALL seconds. */
 void msg_times(double wall);

@@ -305,14 +305,8 @@ static int capture_normals(const struct options *o, struct dem *d,
 	}
 	int rc, ticks = -1;
 	while ((rc = render_run(&j, capture_row, nm, msg_progress, &ticks)) == 1) {
-		if (ticks >= 0 && ticks < 40)
-			fputc('\n', stderr);
-		ticks = -1;
-		msg_warning("%s: slopes up to %.3g (a spike, or a nodata value not "
-		            "declared as such?), near which --smooth %s would "
-		            "differ from the reference by several levels: rendering "
-		            "with --smooth exact", o->input, steepest * o->zfactor,
-		            j.smooth->name);
+		msg_steep_fallback(o->input, steepest * o->zfactor, j.smooth->name,
+		                   &ticks);
 		j.smooth = smooth_find("exact");
 		j.steep_limit = 0;
 		nm->any = false;
