@@ -190,6 +190,50 @@ else
 	bad "bad fragment values: the page's messages: $(cat "$WORK/cmp.out")"
 fi
 
+# The readout under the cursor: #probe=X,Y shows it for page pixel X, Y
+# as if the cursor were there (the shader's own c, from a one-pixel
+# draw); c, c' and the height against the CLI's Float32 renders of the
+# window (c' is the second light's c) and the DEM itself.
+probe() {
+	local name=$1 frag=$2 x=$3 y=$4 out text want
+	profile=$(mktemp -d "$WORK/chromium.XXXXXX")
+	text=$("$CHROMIUM" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+		--disable-background-networking --disable-component-update --disable-sync \
+		--use-angle=swiftshader --enable-unsafe-swiftshader --user-data-dir="$profile" \
+		--virtual-time-budget=600000 --dump-dom "file://$WORK/jack.html#$frag&probe=$x,$y" 2> /dev/null |
+		sed -n 's/.*<div id="readout"[^>]*>\([^<]*\)<.*/\1/p')
+	rm -rf "$profile"
+	# shellcheck disable=SC2046
+	"$EXSHADE" -q -ot Float32 $(cli_args "$frag") -srcwin 60 50 280 230 "$JACK" "$WORK/probe1.tif" &&
+	"$EXSHADE" -q -ot Float32 $(cli_args "$frag" | sed 's/--colormap2d duotone//; s/-az2 /-az /') -srcwin 60 50 280 230 "$JACK" "$WORK/probe2.tif" || {
+		bad "$name: the CLI renders failed"; return; }
+	want=$("$PYTHON" - "$WORK/probe1.tif" "$WORK/probe2.tif" "$JACK" "$x" "$y" 60 50 <<'PY'
+import sys
+from osgeo import gdal
+x, y, x0, y0 = (int(v) for v in sys.argv[4:8])
+v = [float(gdal.Open(f).ReadAsArray(x, y, 1, 1)[0, 0]) for f in sys.argv[1:3]]
+h = float(gdal.Open(sys.argv[3]).ReadAsArray(x0 + x, y0 + y, 1, 1)[0, 0])
+print(v[0], v[1], h)
+PY
+)
+	if echo "$text" | "$PYTHON" -c '
+import re, sys
+c1, c2, h = (float(v) for v in sys.argv[1].split())
+t = sys.stdin.read()
+m = re.search(r"c = ([0-9.]+)(?:, c. = ([0-9.]+))?, height (\S+)", t)
+ok = m and abs(float(m.group(1)) - c1) <= 0.006 and abs(float(m.group(3)) - h) <= 1e-3 * max(1, abs(h))
+if m and "duotone" in sys.argv[2]:
+    ok = ok and m.group(2) is not None and abs(float(m.group(2)) - c2) <= 0.006
+sys.exit(0 if ok else 1)' "$want" "$frag"; then
+		ok "$name: readout '$text' (CLI: c, c2, height = $want)"
+	else
+		bad "$name: readout '$text', CLI: c, c2, height = $want"
+	fi
+}
+probe "readout at 100,80" "b=6&z=2&a=40" 100 80
+probe "readout at 7,200, duotone" "colormap=duotone&az2=120&alt=30" 7 200
+probe "readout at 279,0, toon" "method=toon&a=5" 279 0
+
 # The file name is escaped in the HTML and in the script's data.
 NAME='x<script>alert(1)<!--&"q'"'"'.tif'
 mkdir -p "$WORK/esc"

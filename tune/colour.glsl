@@ -1,14 +1,15 @@
-#version 300 es
-// colour.glsl - c (and c') to what the page shows, each value as the
-// Byte exshade writes (method.md sections 6 and 7; src/output.c,
-// src/colormap.c, src/colormap2d.c): grey maps as 1 + round(254 v),
-// colour maps as round(255 v) per component; nodata transparent.
-precision highp float;
-precision highp int;
+// colour.glsl - the main() of the one program that shade.glsl begins:
+// c (and c') to what the page shows, each value as the Byte exshade
+// writes (method.md sections 6 and 7; src/output.c, src/colormap.c,
+// src/colormap2d.c): grey maps as 1 + round(254 v), colour maps as
+// round(255 v) per component; nodata transparent.  With RAW, one pixel
+// (ORIGIN) as the floats (c, c', 1, 0), for the readout under the cursor.
 
-uniform sampler2D shaded;         // (c, c', valid, 0) from shade.glsl
 uniform int colormap;             // 0 gray, 1 gamma, 2 gooch, 3 duotone
 uniform float gamma;
+uniform bool two;                 // whether c' is wanted
+uniform bool raw;                 // the floats of pixel ORIGIN
+uniform ivec2 origin;
 
 out vec4 colour;
 
@@ -18,12 +19,19 @@ vec3 colour_byte(vec3 v) { return floor(255.0 * clamp(v, 0.0, 1.0) + 0.5) / 255.
 
 void main()
 {
-	vec4 s = texelFetch(shaded, ivec2(gl_FragCoord.xy), 0);
-	if (s.z == 0.0) {
+	ivec2 p = raw ? origin
+	              : ivec2(int(gl_FragCoord.x), rows - 1 - int(gl_FragCoord.y));
+	if (texelFetch(normals, ivec3(p, 0), 0).x == -32768) {   // nodata
 		colour = vec4(0.0);
 		return;
 	}
-	float c = clamp(s.x, 0.0, 1.0), c2 = clamp(s.y, 0.0, 1.0);
+	float c = shade(p, light), c2 = two ? shade(p, light2) : 0.0;
+	if (raw) {
+		colour = vec4(c, c2, 1.0, 0.0);
+		return;
+	}
+	c = clamp(c, 0.0, 1.0);
+	c2 = clamp(c2, 0.0, 1.0);
 	vec3 rgb;
 	if (colormap == 0) {                     // gray
 		rgb = vec3(grey_byte(c));

@@ -69,7 +69,7 @@ const SETTINGS = [
 
 const state = Object.assign({}, meta.start);
 const messages = [];
-let wantResult = false, bench = 0;
+let wantResult = false, bench = 0, probe = null;
 
 // The fragment: #az=300&alt=40&...&result.  A value that is not valid
 // leaves its setting at the page's default, and says why.
@@ -83,6 +83,14 @@ function readFragment() {
 		const text = eq < 0 ? '' : item.slice(eq + 1);
 		if (name === 'result' && eq < 0) {
 			wantResult = true;
+			continue;
+		}
+		if (name === 'probe') {        // the readout of page pixel X,Y
+			const m = /^(\d+),(\d+)$/.exec(text);
+			if (m)
+				probe = [parseInt(m[1], 10), parseInt(m[2], 10)];
+			else
+				messages.push(`probe: '${text}' is not X,Y (page pixels)`);
 			continue;
 		}
 		if (name === 'bench') {
@@ -159,16 +167,18 @@ canvas.width = W;
 canvas.height = H;
 const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true,
 	antialias: false, depth: false });
-let shadeProg, colourProg, shadedTex, fbo, uniforms = {};
+let prog, pixelFbo, uniforms = {};
 
+// A program of the vertex shader VS and the fragment shader made of the
+// files FS, one after the other.
 function program(vs, fs) {
 	const p = gl.createProgram();
-	for (const [type, id] of [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]]) {
+	for (const [type, ids] of [[gl.VERTEX_SHADER, [vs]], [gl.FRAGMENT_SHADER, fs]]) {
 		const s = gl.createShader(type);
-		gl.shaderSource(s, $(id).textContent.trim());
+		gl.shaderSource(s, ids.map((id) => $(id).textContent.trim()).join('\n'));
 		gl.compileShader(s);
 		if (!gl.getShaderParameter(s, gl.COMPILE_STATUS))
-			throw new Error(`${id}.glsl: ${gl.getShaderInfoLog(s)}`);
+			throw new Error(`${ids.join('.glsl + ')}.glsl: ${gl.getShaderInfoLog(s)}`);
 		gl.attachShader(p, s);
 	}
 	gl.linkProgram(p);
@@ -177,36 +187,43 @@ function program(vs, fs) {
 	return p;
 }
 
+// The normals as an RGBA16I array texture, two scales a layer (n_2j in
+// xy, n_2j+1 in zw: half the fetches of a layer a scale, which software
+// WebGL spends much of a frame on), and a 1 x 1 float target for the
+// readout's c.
 function setup(layers) {
 	if (!gl.getExtension('EXT_color_buffer_float'))
 		throw new Error('this browser\'s WebGL2 cannot render to float textures (EXT_color_buffer_float)');
-	shadeProg = program('quad', 'shade');
-	colourProg = program('quad', 'colour');
-	const normals = gl.createTexture();
+	prog = program('quad', ['shade', 'colour']);
+	const normals = gl.createTexture(), texels = (B + 2) >> 1;
 	gl.activeTexture(gl.TEXTURE0);
 	gl.bindTexture(gl.TEXTURE_2D_ARRAY, normals);
-	gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RG16I, W, H, B + 1);
-	for (let i = 0; i <= B; i++)
-		gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, i, W, H, 1, gl.RG_INTEGER,
-			gl.SHORT, layers[i]);
+	gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA16I, W, H, texels);
+	const data = new Int16Array(4 * W * H);
+	for (let j = 0; j < texels; j++) {
+		for (let c = 0; c < 2; c++) {
+			const n = layers[2 * j + c];
+			for (let i = 0; i < 2 * W * H; i++)
+				data[(i >> 1) * 4 + 2 * c + (i & 1)] = n ? n[i] : 0;
+		}
+		gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, j, W, H, 1, gl.RGBA_INTEGER,
+			gl.SHORT, data);
+	}
 	for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
 		gl.texParameteri(gl.TEXTURE_2D_ARRAY, p, gl.NEAREST);
-	shadedTex = gl.createTexture();
+	const pixel = gl.createTexture();
 	gl.activeTexture(gl.TEXTURE1);
-	gl.bindTexture(gl.TEXTURE_2D, shadedTex);
-	gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, W, H);
-	for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
-		gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
-	fbo = gl.createFramebuffer();
-	gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-	gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, shadedTex, 0);
+	gl.bindTexture(gl.TEXTURE_2D, pixel);
+	gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, 1, 1);
+	pixelFbo = gl.createFramebuffer();
+	gl.bindFramebuffer(gl.FRAMEBUFFER, pixelFbo);
+	gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, pixel, 0);
 	if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
 		throw new Error('cannot render to a float texture');
 	gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-	for (const [p, names] of [[shadeProg, ['normals', 'quant', 'rows', 'z', 'method', 'b', 'a', 'k', 'light', 'light2', 'two']],
-	                          [colourProg, ['shaded', 'colormap', 'gamma']]])
-		for (const n of names)
-			uniforms[(p === shadeProg ? 's.' : 'c.') + n] = gl.getUniformLocation(p, n);
+	for (const n of ['normals', 'quant', 'rows', 'z', 'method', 'b', 'a', 'k',
+	                 'light', 'light2', 'two', 'colormap', 'gamma', 'raw', 'origin'])
+		uniforms[n] = gl.getUniformLocation(prog, n);
 	gl.bindVertexArray(gl.createVertexArray());
 }
 
@@ -230,12 +247,10 @@ function weights(b, sigma1, power, contrast) {
 	return k;
 }
 
-function draw() {
-	const s = state;
-	gl.viewport(0, 0, W, H);
-	gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-	gl.useProgram(shadeProg);
-	const u = (n) => uniforms['s.' + n];
+// The settings into the program's uniforms; RAW: pixel (X, Y) as floats.
+function uniformsOf(raw, x, y) {
+	const s = state, u = (n) => uniforms[n];
+	gl.useProgram(prog);
 	gl.uniform1i(u('normals'), 0);
 	gl.uniform1f(u('quant'), meta.quant);
 	gl.uniform1i(u('rows'), H);
@@ -247,16 +262,35 @@ function draw() {
 	gl.uniform3fv(u('light'), lightOf(s.az, s.alt));
 	gl.uniform3fv(u('light2'), lightOf(s.az2, s.alt));
 	gl.uniform1i(u('two'), s.colormap === 'duotone' ? 1 : 0);
-	gl.drawArrays(gl.TRIANGLES, 0, 3);
+	gl.uniform1i(u('colormap'), MAPS.indexOf(s.colormap));
+	gl.uniform1f(u('gamma'), s.gamma);
+	gl.uniform1i(u('raw'), raw ? 1 : 0);
+	gl.uniform2i(u('origin'), x, y);
+}
+
+// One pass: the shading and its colours straight into the canvas.
+function draw() {
 	gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-	gl.useProgram(colourProg);
-	gl.uniform1i(uniforms['c.shaded'], 1);
-	gl.uniform1i(uniforms['c.colormap'], MAPS.indexOf(s.colormap));
-	gl.uniform1f(uniforms['c.gamma'], s.gamma);
+	gl.viewport(0, 0, W, H);
+	uniformsOf(false, 0, 0);
 	gl.drawArrays(gl.TRIANGLES, 0, 3);
 	// One pixel read back: the frame is finished when this returns.
 	const px = new Uint8Array(4);
 	gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+}
+
+// c and c' of page pixel (X, Y), row 0 north: the same shader, one
+// fragment, into the float target.
+function shadedAt(x, y) {
+	const v = new Float32Array(4);
+	gl.bindFramebuffer(gl.FRAMEBUFFER, pixelFbo);
+	gl.viewport(0, 0, 1, 1);
+	uniformsOf(true, x, y);
+	gl.drawArrays(gl.TRIANGLES, 0, 3);
+	gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, v);
+	gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+	gl.viewport(0, 0, W, H);
+	return v;
 }
 
 // ---- the PNG of what the page shows (for #result) ----
@@ -456,7 +490,11 @@ function readout(e) {
 	const r = canvas.getBoundingClientRect();
 	const f = Math.min(r.width / W, r.height / H);
 	const x0 = r.left + (r.width - f * W) / 2, y0 = r.top + (r.height - f * H) / 2;
-	const x = Math.floor((e.clientX - x0) / f), y = Math.floor((e.clientY - y0) / f);
+	readoutAt(Math.floor((e.clientX - x0) / f), Math.floor((e.clientY - y0) / f));
+}
+
+// What is under the cursor at page pixel (X, Y), row 0 north.
+function readoutAt(x, y) {
 	if (x < 0 || y < 0 || x >= W || y >= H) {
 		$('readout').textContent = 'move over the image';
 		return;
@@ -466,10 +504,7 @@ function readout(e) {
 		$('readout').textContent = `pixel ${x}, ${y}: nodata`;
 		return;
 	}
-	const v = new Float32Array(4);
-	gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-	gl.readPixels(x, H - 1 - y, 1, 1, gl.RGBA, gl.FLOAT, v);
-	gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+	const v = shadedAt(x, y);
 	let text = `pixel ${x}, ${y} (of the page): c = ${v[0].toFixed(4)}`;
 	if (state.colormap === 'duotone')
 		text += `, c' = ${v[1].toFixed(4)}`;
@@ -534,6 +569,8 @@ async function main() {
 	}
 	$('timing').textContent = `first frame ${first.toFixed(0)} ms after opening (data decoded in ${decoded.toFixed(0)} ms)`;
 	$('timing').dataset.json = JSON.stringify(timing);
+	if (probe)
+		readoutAt(probe[0], probe[1]);
 	if (wantResult)
 		$('result').textContent = await pngDataURL();
 }
