@@ -7,7 +7,6 @@
 
 uniform int colormap;             // 0 gray, 1 gamma, 2 gooch, 3 duotone
 uniform float gamma;
-uniform bool two;                 // whether c' is wanted
 uniform bool raw;                 // the floats of pixel ORIGIN
 uniform ivec2 origin;
 
@@ -21,11 +20,17 @@ void main()
 {
 	ivec2 p = raw ? origin
 	              : ivec2(int(gl_FragCoord.x), rows - 1 - int(gl_FragCoord.y));
-	if (texelFetch(normals, ivec3(p, 0), 0).x == -32768) {   // nodata
+	ivec4 t = texel(p, 0);
+	if (t.x == -32768) {                              // nodata
 		colour = vec4(0.0);
 		return;
 	}
-	float c = shade(p, light), c2 = two ? shade(p, light2) : 0.0;
+#if TWO
+	vec2 cc = shade(p, t);
+	float c = cc.x, c2 = cc.y;
+#else
+	float c = shade(p, t), c2 = 0.0;
+#endif
 	if (raw) {
 		colour = vec4(c, c2, 1.0, 0.0);
 		return;

@@ -167,23 +167,27 @@ canvas.width = W;
 canvas.height = H;
 const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true,
 	antialias: false, depth: false });
-let prog, pixelFbo, uniforms = {};
+let pixelFbo;
+const programs = new Map();  // by B, METHOD and TWO: the program and its uniforms
 
 // A program of the vertex shader VS and the fragment shader made of the
-// files FS, one after the other.
-function program(vs, fs) {
+// files FS, one after the other, after the version line and DEFINES.
+function program(vs, fs, defines) {
 	const p = gl.createProgram();
-	for (const [type, ids] of [[gl.VERTEX_SHADER, [vs]], [gl.FRAGMENT_SHADER, fs]]) {
+	for (const [type, text] of [
+		[gl.VERTEX_SHADER, $(vs).textContent.trim()],
+		[gl.FRAGMENT_SHADER, ['#version 300 es', defines,
+			...fs.map((id) => $(id).textContent.trim())].join('\n')]]) {
 		const s = gl.createShader(type);
-		gl.shaderSource(s, ids.map((id) => $(id).textContent.trim()).join('\n'));
+		gl.shaderSource(s, text);
 		gl.compileShader(s);
 		if (!gl.getShaderParameter(s, gl.COMPILE_STATUS))
-			throw new Error(`${ids.join('.glsl + ')}.glsl: ${gl.getShaderInfoLog(s)}`);
+			throw new Error(`${type === gl.VERTEX_SHADER ? vs : fs.join('.glsl + ')}.glsl: ${gl.getShaderInfoLog(s)}`);
 		gl.attachShader(p, s);
 	}
 	gl.linkProgram(p);
 	if (!gl.getProgramParameter(p, gl.LINK_STATUS))
-		throw new Error(`${fs}: ${gl.getProgramInfoLog(p)}`);
+		throw new Error(`${fs.join('.glsl + ')}.glsl: ${gl.getProgramInfoLog(p)}`);
 	return p;
 }
 
@@ -194,7 +198,6 @@ function program(vs, fs) {
 function setup(layers) {
 	if (!gl.getExtension('EXT_color_buffer_float'))
 		throw new Error('this browser\'s WebGL2 cannot render to float textures (EXT_color_buffer_float)');
-	prog = program('quad', ['shade', 'colour']);
 	const normals = gl.createTexture(), texels = (B + 2) >> 1;
 	gl.activeTexture(gl.TEXTURE0);
 	gl.bindTexture(gl.TEXTURE_2D_ARRAY, normals);
@@ -221,10 +224,27 @@ function setup(layers) {
 	if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
 		throw new Error('cannot render to a float texture');
 	gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-	for (const n of ['normals', 'quant', 'rows', 'z', 'method', 'b', 'a', 'k',
-	                 'light', 'light2', 'two', 'colormap', 'gamma', 'raw', 'origin'])
-		uniforms[n] = gl.getUniformLocation(prog, n);
 	gl.bindVertexArray(gl.createVertexArray());
+	shader();
+}
+
+// The program for the current b, method and colour map (compiled the
+// first time they meet), in use.
+function shader() {
+	const s = state, two = s.colormap === 'duotone' ? 1 : 0;
+	const m = METHODS.indexOf(s.method), key = `${s.b} ${m} ${two}`;
+	if (!programs.has(key)) {
+		const p = program('quad', ['shade', 'colour'],
+			`#define B ${s.b}\n#define METHOD ${m}\n#define TWO ${two}`);
+		const u = {};
+		for (const n of ['normals', 'quant', 'rows', 'z', 'a', 'k', 'light',
+		                 'light2', 'colormap', 'gamma', 'raw', 'origin'])
+			u[n] = gl.getUniformLocation(p, n);
+		programs.set(key, { p, u });
+	}
+	const pr = programs.get(key);
+	gl.useProgram(pr.p);
+	return pr.u;
 }
 
 // l = (sin az cos alt, cos az cos alt, sin alt): method.md section 4
@@ -249,19 +269,15 @@ function weights(b, sigma1, power, contrast) {
 
 // The settings into the program's uniforms; RAW: pixel (X, Y) as floats.
 function uniformsOf(raw, x, y) {
-	const s = state, u = (n) => uniforms[n];
-	gl.useProgram(prog);
+	const s = state, us = shader(), u = (n) => us[n];
 	gl.uniform1i(u('normals'), 0);
 	gl.uniform1f(u('quant'), meta.quant);
 	gl.uniform1i(u('rows'), H);
 	gl.uniform1f(u('z'), s.z);
-	gl.uniform1i(u('method'), METHODS.indexOf(s.method));
-	gl.uniform1i(u('b'), s.b);
 	gl.uniform1f(u('a'), s.a);
 	gl.uniform1fv(u('k'), weights(s.b, meta.sigma, s.p, s.contrast));
 	gl.uniform3fv(u('light'), lightOf(s.az, s.alt));
 	gl.uniform3fv(u('light2'), lightOf(s.az2, s.alt));
-	gl.uniform1i(u('two'), s.colormap === 'duotone' ? 1 : 0);
 	gl.uniform1i(u('colormap'), MAPS.indexOf(s.colormap));
 	gl.uniform1f(u('gamma'), s.gamma);
 	gl.uniform1i(u('raw'), raw ? 1 : 0);
