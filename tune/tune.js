@@ -99,7 +99,7 @@ function readFragment() {
 		}
 		const s = SETTINGS.find((x) => x.name === name);
 		if (!s) {
-			messages.push(`${name}: no such setting (the fragment takes ${SETTINGS.map((x) => x.name).join(', ')}, result)`);
+			messages.push(`${name}: no such setting (the fragment takes ${SETTINGS.map((x) => x.name).join(', ')}, result, probe)`);
 			continue;
 		}
 		const [v, why] = s.parse(text);
