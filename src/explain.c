@@ -239,7 +239,7 @@ void explain_print(const struct options *o, const struct dem *d,
 	       t.nx, t.ny, t.tw, t.th, t.halo, t.rw, t.rh);
 	printf("memory     about %.1f MiB for tiles and %.1f MiB of GDAL block "
 	       "cache (--mem-limit %.0f MiB)\n", t.peak / (1024.0 * 1024.0),
-	       o->mem_limit / 8 / (1024.0 * 1024.0),
+	       opt_render_cache(o->mem_limit) / (1024.0 * 1024.0),
 	       o->mem_limit / (1024.0 * 1024.0));
 	if (o->output)
 		printf("output     %s: %s, %s\n", o->output, o->format,

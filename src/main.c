@@ -263,8 +263,8 @@ static void make_job(const struct options *o, struct dem *d,
 	job->wy0 = win[1];
 	job->ww = win[2];
 	job->wh = win[3];
-	/* GDAL's block cache (an eighth of the limit, set in main) and the
-	 * process itself (libraries, about 64 MiB) come out of the same
+	/* GDAL's block cache (an eighth of the limit, opt_copy_cache) and
+	 * the process itself (libraries, about 64 MiB) come out of the same
 	 * budget. */
 	job->mem_limit = o->mem_limit * 7.0 / 8.0 - 64.0 * 1024 * 1024;
 	if (job->mem_limit < o->mem_limit / 2) /* small limits: tiles first */
@@ -556,6 +556,7 @@ static int run(const struct options *o)
 		.gt = d->has_gt ? gt : NULL, .wkt = d->wkt,
 		.src_has_nodata = d->has_nodata, .src_nodata = d->nodata,
 		.metadata = names.metadata,
+		.copy_cache = opt_copy_cache(o->mem_limit),
 	};
 	if (!(out = output_open(&spec)))
 		goto fail;
@@ -649,7 +650,7 @@ int main(int argc, char **argv)
 		omp_set_num_threads(o.threads);
 #endif
 	/* GDAL's block cache counts against the memory a user allows. */
-	GDALSetCacheMax64((GIntBig)(o.mem_limit / 8));
+	GDALSetCacheMax64((GIntBig)opt_render_cache(o.mem_limit));
 	/* EXSHADE_TIMES: where the time went, on stderr at the end
 	 * (tests/bench/scale reads it). */
 	if (getenv("EXSHADE_TIMES"))

@@ -920,3 +920,13 @@ void opt_free(struct options *o)
 	o->joined_values = NULL;
 	o->joined = NULL;
 }
+
+double opt_render_cache(double mem_limit)
+{
+	return mem_limit / 32;
+}
+
+double opt_copy_cache(double mem_limit)
+{
+	return mem_limit / 8;
+}

@@ -73,5 +73,13 @@ int opt_integer(const char *option, const char *text, long lo, long hi,
 /* A size in bytes: a number with an optional K, M, G or T (powers of
  * 1024) and an optional B ("512M", "2GiB", "1048576"). */
 int opt_size(const char *option, const char *text, double lo, double *out);
+/* GDAL's block cache out of --mem-limit MEM_LIMIT (bytes): while
+ * rendering a 32nd (it holds input blocks on their way to the tiles and
+ * output blocks on their way to the file, and a larger one is mostly
+ * full of blocks never read again), and for a conversion after the
+ * render (the COG, PNG ... drivers' CreateCopy), when the tiles' buffers
+ * are gone, an eighth, the share that the tiles leave to it. */
+double opt_render_cache(double mem_limit);
+double opt_copy_cache(double mem_limit);
 
 #endif

@@ -635,8 +635,11 @@ int output_commit(struct output *o)
 		    !CSLFetchNameValue(opts, "STREAMABLE_OUTPUT"))
 			opts = CSLSetNameValue(opts, "STREAMABLE_OUTPUT", "YES");
 		opts = threads_option(o->driver, opts);
-		/* The stage's last blocks, before it is read. */
+		/* The stage's last blocks, before it is read; the render's
+		 * buffers are gone, and the copy may have more of the cache. */
 		GDALFlushCache(o->ds);
+		if (o->spec.copy_cache > 0)
+			GDALSetCacheMax64((GIntBig)o->spec.copy_cache);
 		bool staged = CPLGetLastErrorType() < CE_Failure;
 		GDALDatasetH copy = staged ? GDALCreateCopy(o->driver, o->tmp, o->ds,
 		                                            FALSE, opts, NULL, NULL)

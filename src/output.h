@@ -44,6 +44,9 @@ struct output_spec {
 	/* Metadata items NAME=VALUE (GDAL metadata, EXR string attributes
 	 * "exshade:NAME"); NULL-terminated, not owned. */
 	char **metadata;
+	/* GDAL's block cache for a conversion (CreateCopy) after the render,
+	 * bytes; 0: unchanged. */
+	double copy_cache;
 };
 
 /* Whether FORMAT is OpenEXR (written with OpenEXR's C core, not GDAL). */
