@@ -18,6 +18,9 @@
 #include "exshade.h"
 #include "output.h"
 
+/* The stage's tiles (256 x 256, GeoTIFF's default). */
+#define STAGE_BLOCK 256
+
 struct output {
 	struct output_spec spec;
 	GDALDriverH driver;    /* NULL for EXR */
@@ -206,7 +209,7 @@ void output_layout(const char *format, char **options, bool to_stdout,
 		return;
 	const char *drv = GDALGetDriverShortName(d);
 	if (to_stdout || !GDALGetMetadataItem(d, GDAL_DCAP_CREATE, NULL)) {
-		*bw = *bh = 256;           /* the stage */
+		*bw = *bh = STAGE_BLOCK;   /* the stage */
 		return;
 	}
 	if (!EQUAL(drv, "GTiff"))
@@ -216,6 +219,19 @@ void output_layout(const char *format, char **options, bool to_stdout,
 		return;
 	*bw = atoi(CSLFetchNameValueDef(options, "BLOCKXSIZE", "256"));
 	*bh = atoi(CSLFetchNameValueDef(options, "BLOCKYSIZE", "256"));
+}
+
+/* GDAL's block cache for a streamed GeoTIFF (standard output), bytes:
+ * at least four swaths of the stage's tile rows and 8 MiB.  With less,
+ * GDAL's copy writes a strip only partly, lets the cache drop it, and then
+ * cannot read it back from a stream ("TIFFReadEncodedStrip: Read error";
+ * measured with gdal_translate -co STREAMABLE_OUTPUT=YES from a tiled
+ * GeoTIFF: 403 x 344 failed at a 3 MiB cache, 30000 x 600 at 8 MiB, and
+ * this bound held on 6 sizes of 1 and 3 bands). */
+static double stream_cache(const struct output *o)
+{
+	return 4.0 * STAGE_BLOCK * o->spec.width * o->spec.nbands *
+	       GDALGetDataTypeSizeBytes(o->spec.type) + 8.0 * 1024 * 1024;
 }
 
 /* The stage: an uncompressed tiled GeoTIFF, which CreateCopy then turns
@@ -638,8 +654,12 @@ int output_commit(struct output *o)
 		/* The stage's last blocks, before it is read; the render's
 		 * buffers are gone, and the copy may have more of the cache. */
 		GDALFlushCache(o->ds);
-		if (o->spec.copy_cache > 0)
-			GDALSetCacheMax64((GIntBig)o->spec.copy_cache);
+		double cache = o->spec.copy_cache;
+		if (o->to_stdout && EQUAL(GDALGetDriverShortName(o->driver), "GTiff") &&
+		    cache < stream_cache(o))
+			cache = stream_cache(o);
+		if (cache > 0)
+			GDALSetCacheMax64((GIntBig)cache);
 		bool staged = CPLGetLastErrorType() < CE_Failure;
 		GDALDatasetH copy = staged ? GDALCreateCopy(o->driver, o->tmp, o->ds,
 		                                            FALSE, opts, NULL, NULL)

@@ -9,6 +9,19 @@ DEM=$SAMPLES/radial-hill.tif
 	check "stdin to file = file to file" "$TOOLS/rastercmp" -g -m -e 0 "$WORK/file.tif" "$WORK/in.tif"
 "$EXSHADE" -q "$DEM" - > "$WORK/out.tif" &&
 	check "file to stdout (streamed GeoTIFF) = file to file" "$TOOLS/rastercmp" -g -m -e 0 "$WORK/file.tif" "$WORK/out.tif"
+# A streamed GeoTIFF with a small --mem-limit (a small block cache): GDAL
+# needs the cache to hold whole strips of a stream, which it cannot read
+# back ("cannot write" before).  Widths that do not divide 256 (403 failed)
+# and 1 or 3 bands.
+gdal_translate -q -outsize 403 344 "$DEM" "$WORK/w403.tif"
+"$EXSHADE" -q "$WORK/w403.tif" "$WORK/w403-file.tif"
+"$EXSHADE" -q --mem-limit 16M "$WORK/w403.tif" - > "$WORK/w403-out.tif" &&
+	check "stdout with --mem-limit 16M = file to file" "$TOOLS/rastercmp" -g -m -e 0 "$WORK/w403-file.tif" "$WORK/w403-out.tif" ||
+	bad "stdout with --mem-limit 16M failed"
+"$EXSHADE" -q --colormap gooch "$WORK/w403.tif" "$WORK/w403-rgb.tif"
+"$EXSHADE" -q --mem-limit 16M --colormap gooch "$WORK/w403.tif" - > "$WORK/w403-rgbout.tif" &&
+	check "stdout RGB with --mem-limit 16M = file to file" "$TOOLS/rastercmp" -g -m -e 0 "$WORK/w403-rgb.tif" "$WORK/w403-rgbout.tif" ||
+	bad "stdout RGB with --mem-limit 16M failed"
 cat "$DEM" | "$EXSHADE" -q -m lambert - - | "$EXSHADE" -q -m cosine - "$WORK/chain.tif" &&
 	check "stdin to stdout in a chain keeps the georeferencing" "$TOOLS/rastercmp" -g "$DEM" "$WORK/chain.tif"
 "$EXSHADE" -q -of PNG "$DEM" - > "$WORK/out.png" &&
