@@ -1,5 +1,6 @@
 /* dem.c - reading elevation rasters through GDAL. */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -159,11 +160,67 @@ int dem_read(struct dem *d, int x0, int y0, int w, int h, float *z,
 	return 0;
 }
 
+/* Whether any of the N floats at Z is a NaN or an infinity (all exponent
+ * bits set), without an early exit so that it vectorises. */
+static bool any_not_finite(const float *z, size_t n)
+{
+	const uint32_t *u = (const uint32_t *)z;
+	uint32_t bad = 0;
+	for (size_t i = 0; i < n; i++)
+		bad |= (u[i] & 0x7f800000u) == 0x7f800000u;
+	return bad != 0;
+}
+
+/* dem_may_have_holes() for a Float32 GeoTIFF band: block by block
+ * straight from the driver into one buffer (what RasterIO would copy out
+ * of the block cache, without the cache's fresh pages and the copy),
+ * only the valid part of edge blocks.  1 when the band is not such a
+ * band (the caller reads it the general way). */
+static int holes_by_block(struct dem *d, bool *holes)
+{
+	GDALDriverH drv = GDALGetDatasetDriver(d->ds);
+	if (d->type != GDT_Float32 || !drv ||
+	    strcmp(GDALGetDriverShortName(drv), "GTiff") != 0)
+		return 1;
+	int bw, bh;
+	GDALGetBlockSize(d->band, &bw, &bh);
+	if (bw < 1 || bh < 1)
+		return 1;
+	float *z = malloc(sizeof(float) * (size_t)bw * (size_t)bh);
+	if (!z)
+		return 1;
+	int nbx = (d->width + bw - 1) / bw, nby = (d->height + bh - 1) / bh;
+	int rc = 0;
+	for (int by = 0; by < nby && !*holes && rc == 0; by++)
+		for (int bx = 0; bx < nbx && !*holes && rc == 0; bx++) {
+			CPLErrorReset();
+			if (GDALReadBlock(d->band, bx, by, z) != CE_None) {
+				error_set("%s: read error at rows %d-%d: %s",
+				          GDALGetDescription(d->ds), by * bh,
+				          (by + 1) * bh - 1, gdal_reason("I/O error"));
+				rc = -1;
+				break;
+			}
+			int vw = d->width - bx * bw < bw ? d->width - bx * bw : bw;
+			int vh = d->height - by * bh < bh ? d->height - by * bh : bh;
+			if (vw == bw)
+				*holes = any_not_finite(z, (size_t)bw * vh);
+			else
+				for (int r = 0; r < vh && !*holes; r++)
+					*holes = any_not_finite(z + (size_t)r * bw, (size_t)vw);
+		}
+	free(z);
+	return rc;
+}
+
 int dem_may_have_holes(struct dem *d, bool *holes)
 {
 	*holes = d->has_nodata;
 	if (*holes || !GDALDataTypeIsFloating(d->type))
 		return 0;
+	int rb = holes_by_block(d, holes);
+	if (rb <= 0)
+		return rb;
 	int rows = 256;
 	float *z = malloc(sizeof(float) * (size_t)d->width * rows);
 	if (!z) {
