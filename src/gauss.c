@@ -3,8 +3,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "exshade.h"
 #include "gauss.h"
+#include "mem.h"
 #include "smooth.h"
 
 int gauss_kernel(double sigma, float **kern)
@@ -89,21 +94,70 @@ void gauss_free(struct gauss *g)
 #define HOT
 #endif
 
-/* OUT[x] = sum_t k[t] SRC[x + t - r], x = 0..n-1, with the taps folded
- * (the kernel is symmetric) and the tap loop outside so x vectorises.
- * SRC[j] for j in -r..n-1+r must be readable. */
+/* Both passes below make each output cell as
+ *     o = g0 c;  o += g_t (lo_t + hi_t)  for t = 1 .. r, in that order,
+ * the taps folded (the kernel is symmetric).  They run over blocks of
+ * CB cells whose sums stay in registers while the taps go by, instead of
+ * sweeping the whole output row once per tap; the floats are the same. */
+#define CB 64
+typedef float vcb __attribute__((vector_size(CB * sizeof(float) / 4)));
+
+/* An unaligned load of a block's vector (a macro: no vector crosses a
+ * call, which -Wpsabi warns of in the baseline clone). */
+#define vload(p) __extension__({                                             \
+	vcb v_;                                                                  \
+	memcpy(&v_, (p), sizeof v_);                                             \
+	v_;                                                                      \
+})
+
+/* One block of CB cells (or N < CB of them, cell by cell) at OFF: with
+ * ROWS (2r + 1 row pointers, the centre at r), tap t reads ROWS[r -+ t]
+ * + OFF; without, it reads C -+ t. */
+static inline __attribute__((always_inline)) void
+convolve_block(const float *const *rows, size_t off, const float *c,
+               float *restrict out, int n, const float *restrict kern, int r)
+{
+	const float g0 = kern[r];
+	if (n == CB) {
+		enum { V = CB / 4 };
+		vcb a0 = g0 * vload(c), a1 = g0 * vload(c + V),
+		    a2 = g0 * vload(c + 2 * V), a3 = g0 * vload(c + 3 * V);
+		for (int t = 1; t <= r; t++) {
+			const float g = kern[r + t];
+			const float *lo = rows ? rows[r - t] + off : c - t,
+			            *hi = rows ? rows[r + t] + off : c + t;
+			a0 += g * (vload(lo) + vload(hi));
+			a1 += g * (vload(lo + V) + vload(hi + V));
+			a2 += g * (vload(lo + 2 * V) + vload(hi + 2 * V));
+			a3 += g * (vload(lo + 3 * V) + vload(hi + 3 * V));
+		}
+		memcpy(out, &a0, sizeof a0);
+		memcpy(out + V, &a1, sizeof a1);
+		memcpy(out + 2 * V, &a2, sizeof a2);
+		memcpy(out + 3 * V, &a3, sizeof a3);
+		return;
+	}
+	for (int x = 0; x < n; x++) {
+		float o = g0 * c[x];
+		for (int t = 1; t <= r; t++) {
+			const float *lo = rows ? rows[r - t] + off : c - t,
+			            *hi = rows ? rows[r + t] + off : c + t;
+			o += kern[r + t] * (lo[x] + hi[x]);
+		}
+		out[x] = o;
+	}
+}
+
+/* OUT[x] = sum_t k[t] SRC[x + t - r], x = 0..n-1.  SRC[j] for j in
+ * -r..n-1+r must be readable. */
 HOT static void convolve_row(const float *restrict src, float *restrict out,
                              int n, const float *restrict kern, int r)
 {
-	const float g0 = kern[r];
-	for (int x = 0; x < n; x++)
-		out[x] = g0 * src[x];
-	for (int t = 1; t <= r; t++) {
-		const float g = kern[r + t];
-		const float *lo = src - t, *hi = src + t;
-		for (int x = 0; x < n; x++)
-			out[x] += g * (lo[x] + hi[x]);
-	}
+	int x = 0;
+	for (; x + CB <= n; x += CB)
+		convolve_block(NULL, 0, src + x, out + x, CB, kern, r);
+	if (x < n)
+		convolve_block(NULL, 0, src + x, out + x, n - x, kern, r);
 }
 
 /* One output row along y: OUT = sum_t k[t] ROWS[t], the rows already
@@ -111,17 +165,13 @@ HOT static void convolve_row(const float *restrict src, float *restrict out,
 HOT static void convolve_rows(const float *const *rows, float *restrict out,
                               int n, const float *restrict kern, int r)
 {
-	const float g0 = kern[r];
-	const float *c = rows[r];
-	for (int x = 0; x < n; x++)
-		out[x] = g0 * c[x];
-	for (int t = 1; t <= r; t++) {
-		const float g = kern[r + t];
-		const float *restrict lo = rows[r - t], *restrict hi = rows[r + t];
-		for (int x = 0; x < n; x++)
-			out[x] += g * (lo[x] + hi[x]);
-	}
+	int x = 0;
+	for (; x + CB <= n; x += CB)
+		convolve_block(rows, (size_t)x, rows[r] + x, out + x, CB, kern, r);
+	if (x < n)
+		convolve_block(rows, (size_t)x, rows[r] + x, out + x, n - x, kern, r);
 }
+
 
 /* Rows of output made together: the x pass runs on them and their 2r
  * neighbours into a small buffer that the y pass then reads while it is
@@ -139,35 +189,58 @@ int gauss_blur(const float *in, float *out, const struct grid *g,
 	if (nw <= 0 || nh <= 0)
 		return 0;
 	int nstrips = (nh + STRIP - 1) / STRIP;
+	/* Each thread's strip buffer and padded row, in one buffer of the
+	 * pool: made once per run, not faulted in afresh at every call. */
+#ifdef _OPENMP
+	int nt = omp_get_max_threads();
+#else
+	int nt = 1;
+#endif
+	size_t per = ((size_t)nw * (STRIP + 2 * r) + (size_t)(nw + 2 * rx) + 15) /
+	             16 * 16;
+	float *scratch = mem_alloc(sizeof(float) * per * (size_t)nt);
+	if (!scratch)
+		return -1;
 #pragma omp parallel
 	{
-		float *pad = malloc(sizeof(float) * (size_t)(nw + 2 * rx));
-		float *buf = malloc(sizeof(float) * (size_t)nw * (STRIP + 2 * r));
+#ifdef _OPENMP
+		int id = omp_get_thread_num();
+#else
+		int id = 0;
+#endif
+		bool own = id >= nt;
+		float *buf = own ? malloc(sizeof(float) * per) : scratch + per * id;
+		float *pad = buf ? buf + (size_t)nw * (STRIP + 2 * r) : NULL;
 		const float **rows = malloc(sizeof(float *) * (size_t)(2 * r + 1));
-		if (!pad || !buf || !rows) {
+		if (!buf || !rows) {
 #pragma omp atomic write
 			failed = 1;
 		}
 #pragma omp for schedule(static)
 		for (int s = 0; s < nstrips; s++) {
-			if (!pad || !buf || !rows)
+			if (!buf || !rows)
 				continue;
 			int y0 = ya + s * STRIP;
 			int y1 = y0 + STRIP < ya + nh ? y0 + STRIP : ya + nh;
 			/* x pass of rows y0 - r .. y1 - 1 + r (reflected, clamped),
-			 * columns xa - rx .. xa + nw - 1 + rx */
+			 * columns xa - rx .. xa + nw - 1 + rx: straight from the row
+			 * when those are all in it, else from a padded copy */
 			for (int t = y0 - r; t < y1 + r; t++) {
 				const float *row =
 				    in + (size_t)grid_index(t, g->y0, h, g->raster_h) * w;
 				int lo = xa - rx, hi = xa + nw + rx;
+				float *o = buf + (size_t)(t - y0 + r) * nw;
+				if (lo >= 0 && hi <= w) {
+					convolve_row(row + xa, o, nw, kx->k, rx);
+					continue;
+				}
 				int ia = lo < 0 ? 0 : lo, ib = hi > w ? w : hi;
 				memcpy(pad + (ia - lo), row + ia, sizeof(float) * (size_t)(ib - ia));
 				for (int i = lo; i < ia; i++)
 					pad[i - lo] = row[grid_index(i, g->x0, w, g->raster_w)];
 				for (int i = ib; i < hi; i++)
 					pad[i - lo] = row[grid_index(i, g->x0, w, g->raster_w)];
-				convolve_row(pad + rx, buf + (size_t)(t - y0 + r) * nw, nw,
-				             kx->k, rx);
+				convolve_row(pad + rx, o, nw, kx->k, rx);
 			}
 			/* y pass: each output row a weighted sum of buffered rows */
 			for (int y = y0; y < y1; y++) {
@@ -176,10 +249,11 @@ int gauss_blur(const float *in, float *out, const struct grid *g,
 				convolve_rows(rows, out + (size_t)y * w + xa, nw, ky->k, r);
 			}
 		}
-		free(pad);
-		free(buf);
+		if (own)
+			free(buf);
 		free(rows);
 	}
+	mem_release(scratch);
 	if (failed) {
 		error_set("out of memory");
 		return -1;
