@@ -368,13 +368,53 @@ static int pyramid_descend(struct pyramid *s, const struct field *base)
  * one row (the same floats either way).  Along x: cells [X0, X1) of the
  * region from level-L row R, whose first sample is level column C0,
  * into O. */
+/* Whole groups of STEP cells (phases 0 .. STEP-1) from level sample K
+ * of R on: a constant STEP makes the phases' stores one interleaved
+ * group, so that the groups vectorise. */
+static inline __attribute__((always_inline)) void
+upsample_groups(const float *restrict r, int groups,
+                const float (*restrict wts)[4], int step, float *restrict o)
+{
+	float g[32][4];
+	for (int ph = 0; ph < step; ph++)
+		for (int t = 0; t < 4; t++)
+			g[ph][t] = wts[ph][t];
+	for (int m = 0; m < groups; m++) {
+		const float *q = r + m;
+		for (int ph = 0; ph < step; ph++)
+			o[(size_t)m * step + ph] = g[ph][0] * q[0] + g[ph][1] * q[1] +
+			                           g[ph][2] * q[2] + g[ph][3] * q[3];
+	}
+}
+
 HOT static void upsample_x(const struct pyramid *s, const float *r, int c0,
                            int L, int x0, int x1, float *restrict o)
 {
 	int step = 1 << L;
 	const float (*wts)[4] = (const float (*)[4])s->wts + step - 1;
 	long ox = s->ax.x0 - s->ax.origin;
-	for (int x = x0; x < x1; x++) {
+	int x = x0;
+	/* cells before the first whole group, one by one */
+	for (; x < x1 && ((x + ox) & (step - 1)) != 0; x++) {
+		long p = x + ox;
+		int k = (int)(p >> L) - 1 - c0;
+		const float *g = wts[p & (step - 1)];
+		o[x - x0] = g[0] * r[k] + g[1] * r[k + 1] + g[2] * r[k + 2] +
+		            g[3] * r[k + 3];
+	}
+	int groups = (x1 - x) >> L;
+	if (groups > 0 && step <= 32) {
+		const float *rk = r + ((int)((x + ox) >> L) - 1 - c0);
+		float *ok = o + (x - x0);
+		switch (L) {
+		case 1: upsample_groups(rk, groups, wts, 2, ok); break;
+		case 2: upsample_groups(rk, groups, wts, 4, ok); break;
+		case 3: upsample_groups(rk, groups, wts, 8, ok); break;
+		default: upsample_groups(rk, groups, wts, step, ok); break;
+		}
+		x += groups << L;
+	}
+	for (; x < x1; x++) {
 		long p = x + ox;
 		int k = (int)(p >> L) - 1 - c0;
 		const float *g = wts[p & (step - 1)];
