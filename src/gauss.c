@@ -216,7 +216,7 @@ int gauss_blur(const float *in, float *out, const struct grid *g,
 #pragma omp atomic write
 			failed = 1;
 		}
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
 		for (int s = 0; s < nstrips; s++) {
 			if (!buf || !rows)
 				continue;
@@ -306,7 +306,7 @@ int gauss_blur_rows(const float *in, float *out, const struct grid *g,
 #pragma omp atomic write
 			failed = 1;
 		}
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 8)
 		for (int y = n->y0; y < n->y1; y++) {
 			if (!span)
 				continue;

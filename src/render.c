@@ -323,7 +323,7 @@ static int base_field(struct region *r, struct field *base)
 #pragma omp atomic write
 			failed = 1;
 		}
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 32)
 		for (int y = 0; y < r->g.h; y++) {
 			if (!ok_s)
 				continue;
@@ -613,7 +613,7 @@ static int coarse_rows(const struct shading *sh, void *state,
 			                       rows + (3 * k + 1) * (size_t)cw,
 			                       holes ? rows + (3 * k + 2) * (size_t)cw
 			                             : NULL };
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 64)
 		for (int y = sh->cy; y < sh->cy + sh->ch; y++) {
 			if (!rows || !reader)
 				continue;
@@ -736,7 +736,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		for (int l = 0; l < pl.lights && have_prev && band_shaded(&sh, i - 1);
 		     l++) {
 			const struct shade_params *sp = light(job, l);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 32)
 			for (int y = cy; y < cy + ch; y++) {
 				size_t off = (size_t)y * w + cx;
 				float *dest = band_dest(&sh, l, i - 1, y);
@@ -783,7 +783,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			goto cleanup;
 	} else {
 		t0 = timing_now();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 32)
 		for (int y = cy; y < cy + ch; y++) {
 			struct field nb = field_at(prev, (size_t)y * w + cx);
 			if (!finish_row(&sh, &nb, y)) {

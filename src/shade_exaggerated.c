@@ -9,6 +9,7 @@
  * normalised here, once per use.  eps makes the detail term fade to 0
  * where n_{i+1} points straight at the light instead of dividing by 0. */
 #include <math.h>
+#include <string.h>
 
 #include "shade.h"
 
@@ -138,17 +139,50 @@ static inline double base_dot(const struct field *nb, size_t j,
 	              : 0.0;
 }
 
+/* exaggerated_finish() in place on C (the sum in, c out): base_dot()'s
+ * and shade_clamp()'s doubles, written without branches so that the row
+ * vectorises; HAS_W as in detail_row. */
+static inline __attribute__((always_inline)) void
+finish_cells(const float *restrict P, const float *restrict Q,
+             const float *restrict W, int has_w, int n, const double *l,
+             double kb, float *restrict c)
+{
+	const double l0 = l[0], l1 = l[1], l2 = l[2];
+	for (int x = 0; x < n; x++) {
+		double z = has_w ? W[x] : 1.0;
+		double m2 = (double)P[x] * P[x] + (double)Q[x] * Q[x] + z * z;
+		double d = P[x] * l0 + Q[x] * l1 + z * l2;
+		double base = m2 > 0 ? d / sqrt(m2 > 0 ? m2 : 1.0) : 0.0;
+		double v = 0.5 + 0.5 * (kb * base + c[x]);
+		c[x] = (float)(v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v);
+	}
+}
+
+HOT static void finish_row_w(const float *restrict p, const float *restrict q,
+                             const float *restrict w, int n, const double *l,
+                             double kb, float *restrict c)
+{
+	finish_cells(p, q, w, 1, n, l, kb, c);
+}
+
+HOT static void finish_row_1(const float *restrict p, const float *restrict q,
+                             int n, const double *l, double kb,
+                             float *restrict c)
+{
+	finish_cells(p, q, NULL, 0, n, l, kb, c);
+}
+
 static void exaggerated_finish(const struct field *nb, size_t off, int w,
                                const struct shade_params *p, const float *sum,
                                float *c)
 {
-	const double kb = p->k[p->b];
-	for (int x = 0; x < w; x++) {
-		size_t j = off + (size_t)x;
-		double base = base_dot(nb, j, p->l);
-		c[x] = (float)shade_clamp(0.5 + 0.5 * (kb * base + sum[j]), 0.0,
-		                          1.0);
-	}
+	if (c != sum + off)
+		memmove(c, sum + off, sizeof(float) * (size_t)w);
+	if (nb->w)
+		finish_row_w(nb->p + off, nb->q + off, nb->w + off, w, p->l,
+		             p->k[p->b], c);
+	else
+		finish_row_1(nb->p + off, nb->q + off, w, p->l, p->k[p->b], c);
 }
 
 static void exaggerated_base(const struct field *nb, size_t off, int w,

@@ -296,7 +296,7 @@ static void reduce_plane(const float *in, int inw, int inh, float *out,
                          int outw, int outh, const int *ix, const int *iy,
                          float *tmp)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
 	for (int y = 0; y < inh; y++) {
 		const float *r = in + (size_t)y * inw;
 		float *t = tmp + (size_t)y * outw;
@@ -307,7 +307,7 @@ static void reduce_plane(const float *in, int inw, int inh, float *out,
 			       binom[4] * r[i[4]];
 		}
 	}
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
 	for (int k = 0; k < outh; k++) {
 		const int *i = iy + 5 * k;
 		const float *r0 = tmp + (size_t)i[0] * outw,
@@ -454,11 +454,11 @@ static void upsample_plane(const struct pyramid *s, const float *lev, int L,
 	/* Level rows the wanted output rows read: k(y0) .. k(y1 - 1) + 3 */
 	int j0 = upsample_at(s, L, n->y0, &g);
 	int j1 = upsample_at(s, L, n->y1 - 1, &g) + 3;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
 	for (int j = j0; j <= j1; j++)
 		upsample_x(s, lev + (size_t)j * nx, 0, L, xa, n->x1,
 		           t + (size_t)(j - j0) * nw);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
 	for (int y = n->y0; y < n->y1; y++) {
 		const float *gy;
 		int k = upsample_at(s, L, y, &gy) - j0;
