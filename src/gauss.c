@@ -178,9 +178,9 @@ HOT static void convolve_rows(const float *const *rows, float *restrict out,
  * still in cache, and no raster-sized scratch is needed. */
 #define STRIP 64
 
-int gauss_blur(const float *in, float *out, const struct grid *g,
-               const struct rect *need, const struct gauss *kx,
-               const struct gauss *ky)
+int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
+                      const struct grid *g, const struct rect *need,
+                      const struct gauss *kx, const struct gauss *ky)
 {
 	int failed = 0, w = g->w, h = g->h, r = ky->r, rx = kx->r;
 	struct rect all = { 0, 0, w, h };
@@ -216,10 +216,13 @@ int gauss_blur(const float *in, float *out, const struct grid *g,
 #pragma omp atomic write
 			failed = 1;
 		}
-#pragma omp for schedule(dynamic, 1)
-		for (int s = 0; s < nstrips; s++) {
+#pragma omp for schedule(dynamic, 1) nowait
+		for (int it = 0; it < np * nstrips; it++) {
 			if (!buf || !rows)
 				continue;
+			int s = it % nstrips;
+			const float *in = ins[it / nstrips];
+			float *out = outs[it / nstrips];
 			int y0 = ya + s * STRIP;
 			int y1 = y0 + STRIP < ya + nh ? y0 + STRIP : ya + nh;
 			/* x pass of rows y0 - r .. y1 - 1 + r (reflected, clamped),
@@ -259,6 +262,13 @@ int gauss_blur(const float *in, float *out, const struct grid *g,
 		return -1;
 	}
 	return 0;
+}
+
+int gauss_blur(const float *in, float *out, const struct grid *g,
+               const struct rect *need, const struct gauss *kx,
+               const struct gauss *ky)
+{
+	return gauss_blur_planes(&in, &out, 1, g, need, kx, ky);
 }
 
 /* A kernel per row, made once for the rows that share a width. */
@@ -306,7 +316,7 @@ int gauss_blur_rows(const float *in, float *out, const struct grid *g,
 #pragma omp atomic write
 			failed = 1;
 		}
-#pragma omp for schedule(dynamic, 8)
+#pragma omp for schedule(dynamic, 8) nowait
 		for (int y = n->y0; y < n->y1; y++) {
 			if (!span)
 				continue;

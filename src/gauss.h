@@ -37,6 +37,10 @@ struct grid;
  * Only the cells within NEED (NULL: all) are computed.  IN and OUT may
  * not alias. */
 struct rect;
+/* The same for NP planes INS[k] -> OUTS[k] at once (one team for all). */
+int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
+                      const struct grid *g, const struct rect *need,
+                      const struct gauss *kx, const struct gauss *ky);
 int gauss_blur(const float *in, float *out, const struct grid *g,
                const struct rect *need, const struct gauss *kx,
                const struct gauss *ky);

@@ -323,7 +323,7 @@ static int base_field(struct region *r, struct field *base)
 #pragma omp atomic write
 			failed = 1;
 		}
-#pragma omp for schedule(dynamic, 32)
+#pragma omp for schedule(dynamic, 32) nowait
 		for (int y = 0; y < r->g.h; y++) {
 			if (!ok_s)
 				continue;
@@ -613,7 +613,7 @@ static int coarse_rows(const struct shading *sh, void *state,
 			                       rows + (3 * k + 1) * (size_t)cw,
 			                       holes ? rows + (3 * k + 2) * (size_t)cw
 			                             : NULL };
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(dynamic, 64) nowait
 		for (int y = sh->cy; y < sh->cy + sh->ch; y++) {
 			if (!rows || !reader)
 				continue;

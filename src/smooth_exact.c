@@ -53,12 +53,10 @@ int smooth_exact_field(const struct field *base, double sigma,
 	if (gauss_make(sigma * ground_fx(g->gr, 0), g->raster_w, &kx) < 0)
 		return -1;
 	int rc = gauss_make(sigma * ground_fy(g->gr, 0), g->raster_h, &ky);
+	const float *ins[3] = { base->p, base->q, base->w };
+	float *outs[3] = { out->p, out->q, out->w };
 	if (rc == 0)
-		rc = gauss_blur(base->p, out->p, g, need, &kx, &ky);
-	if (rc == 0)
-		rc = gauss_blur(base->q, out->q, g, need, &kx, &ky);
-	if (rc == 0 && base->w)
-		rc = gauss_blur(base->w, out->w, g, need, &kx, &ky);
+		rc = gauss_blur_planes(ins, outs, base->w ? 3 : 2, g, need, &kx, &ky);
 	gauss_free(&kx);
 	gauss_free(&ky);
 	return rc;
