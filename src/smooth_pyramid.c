@@ -290,21 +290,62 @@ static void *pyramid_start(const struct grid *g, const double *sigma, int b)
 	return s;
 }
 
+/* The 5 taps of REDUCE output sample K from input samples I[0..4]. */
+static inline __attribute__((always_inline)) float
+reduce5(float a, float b, float c, float d, float e)
+{
+	return binom[0] * a + binom[1] * b + binom[2] * c + binom[3] * d +
+	       binom[4] * e;
+}
+
+/* Along x, output samples [K0, K1) whose taps are input samples
+ * J0 + 2 (k - K0) - 0 .. 4 (no reflection or clamp): stride-2 reads, so
+ * that it vectorises; the same floats as the indexed taps. */
+HOT static void reduce_run(const float *restrict r, int j0, int k0, int k1,
+                           float *restrict t)
+{
+	const float *q = r + j0;
+	for (int m = 0; m < k1 - k0; m++)
+		t[k0 + m] = reduce5(q[2 * m], q[2 * m + 1], q[2 * m + 2],
+		                    q[2 * m + 3], q[2 * m + 4]);
+}
+
 /* REDUCE one channel along both axes.  IX/IY give, for each output sample,
  * the 5 input indices. */
 static void reduce_plane(const float *in, int inw, int inh, float *out,
                          int outw, int outh, const int *ix, const int *iy,
                          float *tmp)
 {
+	/* The longest run of output samples whose taps are consecutive input
+	 * samples, two apart from sample to sample: [ka, kb). */
+	int ka = 0, kb = 0;
+	for (int k = 0; k < outw;) {
+		int e = k;
+		while (e < outw && ix[5 * e + 1] == ix[5 * e] + 1 &&
+		       ix[5 * e + 2] == ix[5 * e] + 2 &&
+		       ix[5 * e + 3] == ix[5 * e] + 3 &&
+		       ix[5 * e + 4] == ix[5 * e] + 4 &&
+		       (e == k || ix[5 * e] == ix[5 * (e - 1)] + 2))
+			e++;
+		if (e - k > kb - ka) {
+			ka = k;
+			kb = e;
+		}
+		k = e > k ? e : k + 1;
+	}
 #pragma omp parallel for schedule(dynamic, 16)
 	for (int y = 0; y < inh; y++) {
 		const float *r = in + (size_t)y * inw;
 		float *t = tmp + (size_t)y * outw;
-		for (int k = 0; k < outw; k++) {
+		for (int k = 0; k < ka; k++) {
 			const int *i = ix + 5 * k;
-			t[k] = binom[0] * r[i[0]] + binom[1] * r[i[1]] +
-			       binom[2] * r[i[2]] + binom[3] * r[i[3]] +
-			       binom[4] * r[i[4]];
+			t[k] = reduce5(r[i[0]], r[i[1]], r[i[2]], r[i[3]], r[i[4]]);
+		}
+		if (kb > ka)
+			reduce_run(r, ix[5 * ka], ka, kb, t);
+		for (int k = kb; k < outw; k++) {
+			const int *i = ix + 5 * k;
+			t[k] = reduce5(r[i[0]], r[i[1]], r[i[2]], r[i[3]], r[i[4]]);
 		}
 	}
 #pragma omp parallel for schedule(dynamic, 16)
