@@ -173,14 +173,26 @@ HOT static void convolve_rows(const float *const *rows, float *restrict out,
 }
 
 
+/* PAD[i - LO] for columns i in [A, B) of region row ROW: the row's own
+ * cell inside the region, else the reflected, clamped one. */
+static void pad_columns(const float *row, const struct grid *g, int a, int b,
+                        int lo, float *pad)
+{
+	int w = g->w;
+	for (int i = a; i < b; i++)
+		pad[i - lo] = i >= 0 && i < w ? row[i]
+		                       : row[grid_index(i, g->x0, w, g->raster_w)];
+}
+
 /* Rows of output made together: the x pass runs on them and their 2r
  * neighbours into a small buffer that the y pass then reads while it is
  * still in cache, and no raster-sized scratch is needed. */
 #define STRIP 64
 
-int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
-                      const struct grid *g, const struct rect *need,
-                      const struct gauss *kx, const struct gauss *ky)
+int gauss_blur_into(const float *const *ins, float *const *outs, int np,
+                    const struct grid *g, const struct rect *need,
+                    const struct gauss *kx, const struct gauss *ky,
+                    size_t ostride, int ox, int oy)
 {
 	int failed = 0, w = g->w, h = g->h, r = ky->r, rx = kx->r;
 	struct rect all = { 0, 0, w, h };
@@ -226,30 +238,36 @@ int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
 			int y0 = ya + s * STRIP;
 			int y1 = y0 + STRIP < ya + nh ? y0 + STRIP : ya + nh;
 			/* x pass of rows y0 - r .. y1 - 1 + r (reflected, clamped),
-			 * columns xa - rx .. xa + nw - 1 + rx: straight from the row
-			 * when those are all in it, else from a padded copy */
+			 * columns xa - rx .. xa + nw - 1 + rx: the cells [xl, xr)
+			 * straight from the row, those nearer its ends than rx
+			 * from a padded copy of the columns they read */
+			int xl = rx - xa > 0 ? rx - xa : 0, xr = w - xa - rx;
+			xl = xl < nw ? xl : nw;
+			xr = xr < nw ? xr : nw;
+			xr = xr > xl ? xr : xl;
+			int lo = xa - rx;
 			for (int t = y0 - r; t < y1 + r; t++) {
 				const float *row =
 				    in + (size_t)grid_index(t, g->y0, h, g->raster_h) * w;
-				int lo = xa - rx, hi = xa + nw + rx;
 				float *o = buf + (size_t)(t - y0 + r) * nw;
-				if (lo >= 0 && hi <= w) {
-					convolve_row(row + xa, o, nw, kx->k, rx);
-					continue;
-				}
-				int ia = lo < 0 ? 0 : lo, ib = hi > w ? w : hi;
-				memcpy(pad + (ia - lo), row + ia, sizeof(float) * (size_t)(ib - ia));
-				for (int i = lo; i < ia; i++)
-					pad[i - lo] = row[grid_index(i, g->x0, w, g->raster_w)];
-				for (int i = ib; i < hi; i++)
-					pad[i - lo] = row[grid_index(i, g->x0, w, g->raster_w)];
-				convolve_row(pad + rx, o, nw, kx->k, rx);
+				if (xr > xl)
+					convolve_row(row + xa + xl, o + xl, xr - xl, kx->k, rx);
+				if (xl > 0)
+					pad_columns(row, g, lo, xa + xl + rx, lo, pad);
+				if (xr < nw)
+					pad_columns(row, g, xa + xr - rx, xa + nw + rx, lo, pad);
+				if (xl > 0)
+					convolve_row(pad + rx, o, xl, kx->k, rx);
+				if (xr < nw)
+					convolve_row(pad + rx + xr, o + xr, nw - xr, kx->k, rx);
 			}
 			/* y pass: each output row a weighted sum of buffered rows */
 			for (int y = y0; y < y1; y++) {
 				for (int k = 0; k <= 2 * r; k++)
 					rows[k] = buf + (size_t)(y - y0 + k) * nw;
-				convolve_rows(rows, out + (size_t)y * w + xa, nw, ky->k, r);
+				convolve_rows(rows,
+				              out + (size_t)(y - oy) * ostride + (xa - ox),
+				              nw, ky->k, r);
 			}
 		}
 		if (own)
@@ -262,6 +280,13 @@ int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
 		return -1;
 	}
 	return 0;
+}
+
+int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
+                      const struct grid *g, const struct rect *need,
+                      const struct gauss *kx, const struct gauss *ky)
+{
+	return gauss_blur_into(ins, outs, np, g, need, kx, ky, (size_t)g->w, 0, 0);
 }
 
 int gauss_blur(const float *in, float *out, const struct grid *g,
