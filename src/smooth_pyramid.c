@@ -649,12 +649,43 @@ static int pyramid_keep(void *state, const struct field *base, int i,
 	s->kept[i].y0 = lr.y0;
 	s->kept[i].w = kw;
 	s->kept[i].h = kh;
-	if (!s->blurred && !(s->blurred = blurred_plane(s)))
-		return -1;
-	for (int c = 0; c < (base->w ? 3 : 2); c++) {
+	int nch = base->w ? 3 : 2;
+	for (int c = 0; c < nch; c++) {
 		mem_release(s->kept[i].c[c]);
 		if (!(s->kept[i].c[c] = mem_alloc(sizeof(float) * (size_t)kw * kh)))
 			return -1;
+	}
+	/* One kernel per axis (square or uniform ground): all channels
+	 * blurred at once straight into the kept samples. */
+	if (ground_square(&s->gr) || s->gr.uniform) {
+		s->nch = nch;
+		while (s->level < L)
+			if (pyramid_descend(s, base) < 0)
+				return -1;
+		struct grid lg = { s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
+		                   s->ay.len[L], NULL };
+		double resx = res, resy = res;
+		if (!ground_square(&s->gr)) {
+			resx = residual_at(sigma * s->gr.fx[0], L);
+			resy = residual_at(sigma * s->gr.fy[0], L);
+		}
+		struct gauss kx, ky = { 0 };
+		if (gauss_make(resx, s->ax.len[L], &kx) < 0)
+			return -1;
+		if (gauss_make(resy, s->ay.len[L], &ky) < 0) {
+			gauss_free(&kx);
+			return -1;
+		}
+		const float *ins[3] = { s->cur[0], s->cur[1], s->cur[2] };
+		int rc = gauss_blur_into(ins, s->kept[i].c, nch, &lg, &lr, &kx, &ky,
+		                         (size_t)kw, lr.x0, lr.y0);
+		gauss_free(&kx);
+		gauss_free(&ky);
+		return rc;
+	}
+	if (!s->blurred && !(s->blurred = blurred_plane(s)))
+		return -1;
+	for (int c = 0; c < nch; c++) {
 		if (level_blur(s, base, L, sigma, res, c, &lr, s->blurred) < 0)
 			return -1;
 		for (int y = 0; y < kh; y++)
