@@ -290,24 +290,65 @@ static void *pyramid_start(const struct grid *g, const double *sigma, int b)
 	return s;
 }
 
+/* The 5 taps of REDUCE output sample K from input samples I[0..4]. */
+static inline __attribute__((always_inline)) float
+reduce5(float a, float b, float c, float d, float e)
+{
+	return binom[0] * a + binom[1] * b + binom[2] * c + binom[3] * d +
+	       binom[4] * e;
+}
+
+/* Along x, output samples [K0, K1) whose taps are input samples
+ * J0 + 2 (k - K0) - 0 .. 4 (no reflection or clamp): stride-2 reads, so
+ * that it vectorises; the same floats as the indexed taps. */
+HOT static void reduce_run(const float *restrict r, int j0, int k0, int k1,
+                           float *restrict t)
+{
+	const float *q = r + j0;
+	for (int m = 0; m < k1 - k0; m++)
+		t[k0 + m] = reduce5(q[2 * m], q[2 * m + 1], q[2 * m + 2],
+		                    q[2 * m + 3], q[2 * m + 4]);
+}
+
 /* REDUCE one channel along both axes.  IX/IY give, for each output sample,
  * the 5 input indices. */
 static void reduce_plane(const float *in, int inw, int inh, float *out,
                          int outw, int outh, const int *ix, const int *iy,
                          float *tmp)
 {
-#pragma omp parallel for schedule(static)
+	/* The longest run of output samples whose taps are consecutive input
+	 * samples, two apart from sample to sample: [ka, kb). */
+	int ka = 0, kb = 0;
+	for (int k = 0; k < outw;) {
+		int e = k;
+		while (e < outw && ix[5 * e + 1] == ix[5 * e] + 1 &&
+		       ix[5 * e + 2] == ix[5 * e] + 2 &&
+		       ix[5 * e + 3] == ix[5 * e] + 3 &&
+		       ix[5 * e + 4] == ix[5 * e] + 4 &&
+		       (e == k || ix[5 * e] == ix[5 * (e - 1)] + 2))
+			e++;
+		if (e - k > kb - ka) {
+			ka = k;
+			kb = e;
+		}
+		k = e > k ? e : k + 1;
+	}
+#pragma omp parallel for schedule(dynamic, 16)
 	for (int y = 0; y < inh; y++) {
 		const float *r = in + (size_t)y * inw;
 		float *t = tmp + (size_t)y * outw;
-		for (int k = 0; k < outw; k++) {
+		for (int k = 0; k < ka; k++) {
 			const int *i = ix + 5 * k;
-			t[k] = binom[0] * r[i[0]] + binom[1] * r[i[1]] +
-			       binom[2] * r[i[2]] + binom[3] * r[i[3]] +
-			       binom[4] * r[i[4]];
+			t[k] = reduce5(r[i[0]], r[i[1]], r[i[2]], r[i[3]], r[i[4]]);
+		}
+		if (kb > ka)
+			reduce_run(r, ix[5 * ka], ka, kb, t);
+		for (int k = kb; k < outw; k++) {
+			const int *i = ix + 5 * k;
+			t[k] = reduce5(r[i[0]], r[i[1]], r[i[2]], r[i[3]], r[i[4]]);
 		}
 	}
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
 	for (int k = 0; k < outh; k++) {
 		const int *i = iy + 5 * k;
 		const float *r0 = tmp + (size_t)i[0] * outw,
@@ -368,13 +409,53 @@ static int pyramid_descend(struct pyramid *s, const struct field *base)
  * one row (the same floats either way).  Along x: cells [X0, X1) of the
  * region from level-L row R, whose first sample is level column C0,
  * into O. */
+/* Whole groups of STEP cells (phases 0 .. STEP-1) from level sample K
+ * of R on: a constant STEP makes the phases' stores one interleaved
+ * group, so that the groups vectorise. */
+static inline __attribute__((always_inline)) void
+upsample_groups(const float *restrict r, int groups,
+                const float (*restrict wts)[4], int step, float *restrict o)
+{
+	float g[32][4];
+	for (int ph = 0; ph < step; ph++)
+		for (int t = 0; t < 4; t++)
+			g[ph][t] = wts[ph][t];
+	for (int m = 0; m < groups; m++) {
+		const float *q = r + m;
+		for (int ph = 0; ph < step; ph++)
+			o[(size_t)m * step + ph] = g[ph][0] * q[0] + g[ph][1] * q[1] +
+			                           g[ph][2] * q[2] + g[ph][3] * q[3];
+	}
+}
+
 HOT static void upsample_x(const struct pyramid *s, const float *r, int c0,
                            int L, int x0, int x1, float *restrict o)
 {
 	int step = 1 << L;
 	const float (*wts)[4] = (const float (*)[4])s->wts + step - 1;
 	long ox = s->ax.x0 - s->ax.origin;
-	for (int x = x0; x < x1; x++) {
+	int x = x0;
+	/* cells before the first whole group, one by one */
+	for (; x < x1 && ((x + ox) & (step - 1)) != 0; x++) {
+		long p = x + ox;
+		int k = (int)(p >> L) - 1 - c0;
+		const float *g = wts[p & (step - 1)];
+		o[x - x0] = g[0] * r[k] + g[1] * r[k + 1] + g[2] * r[k + 2] +
+		            g[3] * r[k + 3];
+	}
+	int groups = (x1 - x) >> L;
+	if (groups > 0 && step <= 32) {
+		const float *rk = r + ((int)((x + ox) >> L) - 1 - c0);
+		float *ok = o + (x - x0);
+		switch (L) {
+		case 1: upsample_groups(rk, groups, wts, 2, ok); break;
+		case 2: upsample_groups(rk, groups, wts, 4, ok); break;
+		case 3: upsample_groups(rk, groups, wts, 8, ok); break;
+		default: upsample_groups(rk, groups, wts, step, ok); break;
+		}
+		x += groups << L;
+	}
+	for (; x < x1; x++) {
 		long p = x + ox;
 		int k = (int)(p >> L) - 1 - c0;
 		const float *g = wts[p & (step - 1)];
@@ -414,11 +495,11 @@ static void upsample_plane(const struct pyramid *s, const float *lev, int L,
 	/* Level rows the wanted output rows read: k(y0) .. k(y1 - 1) + 3 */
 	int j0 = upsample_at(s, L, n->y0, &g);
 	int j1 = upsample_at(s, L, n->y1 - 1, &g) + 3;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
 	for (int j = j0; j <= j1; j++)
 		upsample_x(s, lev + (size_t)j * nx, 0, L, xa, n->x1,
 		           t + (size_t)(j - j0) * nw);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
 	for (int y = n->y0; y < n->y1; y++) {
 		const float *gy;
 		int k = upsample_at(s, L, y, &gy) - j0;
@@ -568,12 +649,43 @@ static int pyramid_keep(void *state, const struct field *base, int i,
 	s->kept[i].y0 = lr.y0;
 	s->kept[i].w = kw;
 	s->kept[i].h = kh;
-	if (!s->blurred && !(s->blurred = blurred_plane(s)))
-		return -1;
-	for (int c = 0; c < (base->w ? 3 : 2); c++) {
+	int nch = base->w ? 3 : 2;
+	for (int c = 0; c < nch; c++) {
 		mem_release(s->kept[i].c[c]);
 		if (!(s->kept[i].c[c] = mem_alloc(sizeof(float) * (size_t)kw * kh)))
 			return -1;
+	}
+	/* One kernel per axis (square or uniform ground): all channels
+	 * blurred at once straight into the kept samples. */
+	if (ground_square(&s->gr) || s->gr.uniform) {
+		s->nch = nch;
+		while (s->level < L)
+			if (pyramid_descend(s, base) < 0)
+				return -1;
+		struct grid lg = { s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
+		                   s->ay.len[L], NULL };
+		double resx = res, resy = res;
+		if (!ground_square(&s->gr)) {
+			resx = residual_at(sigma * s->gr.fx[0], L);
+			resy = residual_at(sigma * s->gr.fy[0], L);
+		}
+		struct gauss kx, ky = { 0 };
+		if (gauss_make(resx, s->ax.len[L], &kx) < 0)
+			return -1;
+		if (gauss_make(resy, s->ay.len[L], &ky) < 0) {
+			gauss_free(&kx);
+			return -1;
+		}
+		const float *ins[3] = { s->cur[0], s->cur[1], s->cur[2] };
+		int rc = gauss_blur_into(ins, s->kept[i].c, nch, &lg, &lr, &kx, &ky,
+		                         (size_t)kw, lr.x0, lr.y0);
+		gauss_free(&kx);
+		gauss_free(&ky);
+		return rc;
+	}
+	if (!s->blurred && !(s->blurred = blurred_plane(s)))
+		return -1;
+	for (int c = 0; c < nch; c++) {
 		if (level_blur(s, base, L, sigma, res, c, &lr, s->blurred) < 0)
 			return -1;
 		for (int y = 0; y < kh; y++)
