@@ -20,8 +20,8 @@ void main()
 {
 	ivec2 p = raw ? origin
 	              : ivec2(int(gl_FragCoord.x), rows - 1 - int(gl_FragCoord.y));
-	ivec4 t = texel(p, 0);
-	if (t.x == -32768) {                              // nodata
+	uvec4 t = texel(p, 0);
+	if ((t.x & 0xffffu) == 0x8000u) {                 // nodata: n_0.x -32768
 		colour = vec4(0.0);
 		return;
 	}

@@ -5,21 +5,23 @@
 // turns shade()'s c (and c' of the second light, for the 2D colour map)
 // into what the page shows.
 //
-// tune.js puts "#version 300 es" and three constants before it, and
+// tune.js puts "#version 300 es" and four constants before it, and
 // compiles one program for each combination it meets: B, the scales
 // used (1 .. the page's), METHOD (0 exaggerated, 1 toon, 2 cosine, 3
-// lambert) and TWO (1 when c' is wanted).  With them constant the loop
+// lambert), TWO (1 when c' is wanted) and Z1 (1 when the z factor is 1,
+// so that the normals need no normalising).  With them constant the loop
 // has a known length and no branch is left: software WebGL (SwiftShader)
 // draws a frame a sixth faster so.
 precision highp float;
 precision highp int;
-precision highp isampler2DArray;
+precision highp usampler2DArray;
 
 #define MAX_SCALES 16
 #define EPS 1e-3                  // the guard of the projected light
 
-uniform isampler2DArray normals;  // layer j: n_2j and n_2j+1 at z = 1,
-                                  // (nx, ny, nx', ny') * quant
+uniform usampler2DArray normals;  // layer j: n_4j .. n_4j+3 at z = 1, a
+                                  // component each: (nx, ny) * quant as
+                                  // its low and high int16
 uniform float quant;              // the scale of the integers (8191)
 uniform int rows;                 // the raster's height (row 0 north)
 uniform float z;                  // the z factor
@@ -37,20 +39,29 @@ uniform vec3 light, light2;       // l, and the second light's l
 #define LDOT(n) dot(n, light)
 #endif
 
-// The texel of n_2j and n_2j+1 at P, as stored.
-ivec4 texel(ivec2 p, int j)
+// The texel of n_4j .. n_4j+3 at P, as stored.  A 32-bit integer texel
+// costs SwiftShader less to fetch than a 16-bit one, and four normals in
+// one mean fewer fetches, which take a third of a frame.
+uvec4 texel(ivec2 p, int j)
 {
 	return texelFetch(normals, ivec3(p, j), 0);
 }
 
 // A normal at the z factor: normalize(z nx, z ny, nz) of the unit normal
-// at 1, (nx, ny) = Q / quant (m_i blurs (-w zx, -w zy, w), linear in z in
-// its first two components).
-vec3 normal_of(ivec2 q)
+// n at 1, whose (nx, ny) * quant are V's low and high int16 (m_i blurs
+// (-w zx, -w zy, w), linear in z in its first two components).  With
+// nz^2 = 1 - |(nx, ny)|^2, |(z nx, z ny, nz)|^2 = 1 + (z^2 - 1)
+// |(nx, ny)|^2; at z = 1 n itself.
+vec3 normal_of(uint v)
 {
-	vec2 m = vec2(q) * (1.0 / quant);
-	float nz = sqrt(max(0.0, 1.0 - dot(m, m)));
-	return normalize(vec3(z * m, nz));
+	vec2 m = vec2(int(v << 16u) >> 16, int(v) >> 16) * (1.0 / quant);
+	float mm = dot(m, m);
+	float nz = sqrt(max(0.0, 1.0 - mm));
+#if Z1
+	return vec3(m, nz);
+#else
+	return vec3(z * m, nz) * inversesqrt(1.0 + (z * z - 1.0) * mm);
+#endif
 }
 
 // Band i of eq. 5, from n_i (NI, with n_i . l in NIL) and n_{i+1}
@@ -71,12 +82,10 @@ void band(vec3 ni, vec3 ni1, float ki, inout LV nil, inout LV sum)
 }
 
 // c (and c') at P, whose first texel is T: method.md section 5, line
-// for line.  The normals are read two scales a texel (half the fetches
-// of one a texel: software WebGL spends much of a frame on them), bands
-// 2j and 2j + 1 from the texels j and j + 1.
-LV shade(ivec2 p, ivec4 t)
+// for line.  Bands 4j .. 4j + 3 from the texels j and j + 1.
+LV shade(ivec2 p, uvec4 t)
 {
-	vec3 ni = normal_of(t.xy);
+	vec3 ni = normal_of(t.x);
 	LV nil = LDOT(ni);                                  // n_i . l
 #if METHOD == 1                                     // toon, paper eq. 2
 	return 0.5 + 0.5 * clamp(a * nil, -1.0, 1.0);
@@ -87,15 +96,26 @@ LV shade(ivec2 p, ivec4 t)
 #else                                               // exaggerated, eqs. 3-5
 	LV sum = LV(0.0);
 	vec3 n;
-	for (int j = 0; 2 * j < B; j++) {
-		n = normal_of(t.zw);
-		band(ni, n, k[2 * j], nil, sum);
+	for (int j = 0; 4 * j < B; j++) {
+		int i = 4 * j;
+		n = normal_of(t.y);
+		band(ni, n, k[i], nil, sum);
 		ni = n;
-		if (2 * j + 1 >= B)
+		if (i + 1 >= B)
+			break;
+		n = normal_of(t.z);
+		band(ni, n, k[i + 1], nil, sum);
+		ni = n;
+		if (i + 2 >= B)
+			break;
+		n = normal_of(t.w);
+		band(ni, n, k[i + 2], nil, sum);
+		ni = n;
+		if (i + 3 >= B)
 			break;
 		t = texel(p, j + 1);
-		n = normal_of(t.xy);
-		band(ni, n, k[2 * j + 1], nil, sum);
+		n = normal_of(t.x);
+		band(ni, n, k[i + 3], nil, sum);
 		ni = n;
 	}
 	return clamp(0.5 + 0.5 * (k[B] * nil + sum), 0.0, 1.0);  // eq. 5, n_b . l

@@ -168,7 +168,7 @@ canvas.height = H;
 const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true,
 	antialias: false, depth: false });
 let pixelFbo;
-const programs = new Map();  // by B, METHOD and TWO: the program and its uniforms
+const programs = new Map();  // by B, METHOD, TWO and Z1: the program and its uniforms
 
 // A program of the vertex shader VS and the fragment shader made of the
 // files FS, one after the other, after the version line and DEFINES.
@@ -191,26 +191,27 @@ function program(vs, fs, defines) {
 	return p;
 }
 
-// The normals as an RGBA16I array texture, two scales a layer (n_2j in
-// xy, n_2j+1 in zw: half the fetches of a layer a scale, which software
-// WebGL spends much of a frame on), and a 1 x 1 float target for the
-// readout's c.
+// The normals as an RGBA32UI array texture, four scales a layer (in
+// component c of layer j n_4j+c, x its low 16 bits, y its high: software
+// WebGL fetches a 32-bit integer texel faster than a 16-bit one, and
+// there are a quarter as many fetches as scales), and a 1 x 1 float
+// target for the readout's c.
 function setup(layers) {
 	if (!gl.getExtension('EXT_color_buffer_float'))
 		throw new Error('this browser\'s WebGL2 cannot render to float textures (EXT_color_buffer_float)');
-	const normals = gl.createTexture(), texels = (B + 2) >> 1;
+	const normals = gl.createTexture(), texels = (B + 4) >> 2;
 	gl.activeTexture(gl.TEXTURE0);
 	gl.bindTexture(gl.TEXTURE_2D_ARRAY, normals);
-	gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA16I, W, H, texels);
-	const data = new Int16Array(4 * W * H);
+	gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA32UI, W, H, texels);
+	const data = new Uint32Array(4 * W * H);
 	for (let j = 0; j < texels; j++) {
-		for (let c = 0; c < 2; c++) {
-			const n = layers[2 * j + c];
-			for (let i = 0; i < 2 * W * H; i++)
-				data[(i >> 1) * 4 + 2 * c + (i & 1)] = n ? n[i] : 0;
+		for (let c = 0; c < 4; c++) {
+			const n = layers[4 * j + c];
+			for (let i = 0; i < W * H; i++)
+				data[4 * i + c] = n ? (n[2 * i] & 0xffff) | (n[2 * i + 1] << 16) : 0;
 		}
 		gl.texSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 0, 0, j, W, H, 1, gl.RGBA_INTEGER,
-			gl.SHORT, data);
+			gl.UNSIGNED_INT, data);
 	}
 	for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
 		gl.texParameteri(gl.TEXTURE_2D_ARRAY, p, gl.NEAREST);
@@ -231,11 +232,11 @@ function setup(layers) {
 // The program for the current b, method and colour map (compiled the
 // first time they meet), in use.
 function shader() {
-	const s = state, two = s.colormap === 'duotone' ? 1 : 0;
-	const m = METHODS.indexOf(s.method), key = `${s.b} ${m} ${two}`;
+	const s = state, two = s.colormap === 'duotone' ? 1 : 0, z1 = s.z === 1 ? 1 : 0;
+	const m = METHODS.indexOf(s.method), key = `${s.b} ${m} ${two} ${z1}`;
 	if (!programs.has(key)) {
 		const p = program('quad', ['shade', 'colour'],
-			`#define B ${s.b}\n#define METHOD ${m}\n#define TWO ${two}`);
+			`#define B ${s.b}\n#define METHOD ${m}\n#define TWO ${two}\n#define Z1 ${z1}`);
 		const u = {};
 		for (const n of ['normals', 'quant', 'rows', 'z', 'a', 'k', 'light',
 		                 'light2', 'colormap', 'gamma', 'raw', 'origin'])
