@@ -823,9 +823,10 @@ static double bytes_per_px(const struct render_job *job)
 	/* base and two live scales (2 channels, 3 with holes; two fields in
 	 * all when the base's storage is reused), the term row of layers and
 	 * attention, and the pyramid's scratch: level 1 over the region and
-	 * its margin, its reduce buffer, the coarser levels and the kept
-	 * coarse scales, about 5.5 planes in all (measured, peak RSS less
-	 * that of -m lambert, on 4096 x 1796 regions). */
+	 * its margin, the coarser levels and the kept coarse scales, about
+	 * 5.5 planes in all (measured, peak RSS less that of -m lambert, on
+	 * 4096 x 1796 regions, when REDUCE still had a buffer of half a plane;
+	 * kept, so that the tiles are those whose speed was measured). */
 	double ch = job->holes ? 3 : 2, fields = render_reuses_base(job) ? 2 : 3;
 	double term = planes_of(job).layers >= 0 || job->attention ? 1 : 0;
 	return common + 4.0 * (fields * ch + term + 5.5);

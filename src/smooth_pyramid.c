@@ -159,7 +159,7 @@ struct pyramid {
 	int lmax, level, nch;
 	struct axis ax, ay;
 	float *cur[3];       /* the field at `level` (1..lmax), per channel */
-	float *blurred, *rtmp, *utmp;
+	float *blurred, *utmp;
 	double full_sigma;   /* blur of the last full-resolution scale made */
 	/* Scales and, for each, how far beyond what the renderer needs its
 	 * full-resolution result must reach: the next scales start from it. */
@@ -222,7 +222,6 @@ static void pyramid_free(struct pyramid *s)
 	}
 	mem_release(s->blurred);
 	mem_release(s->utmp);
-	mem_release(s->rtmp);
 	free(s->ix);
 	free(s->iy);
 	free(s->wts);
@@ -274,12 +273,10 @@ static void *pyramid_start(const struct grid *g, const double *sigma, int b)
 	axis_plan(&s->ax, g->x0, g->w, g->raster_w, margin, s->lmax);
 	axis_plan(&s->ay, g->y0, g->h, g->raster_h, margin, s->lmax);
 	int n1x = s->ax.len[1], n1y = s->ay.len[1];
-	size_t rt = (size_t)n1x * (size_t)(g->h > n1y ? g->h : n1y);
-	s->rtmp = mem_alloc(sizeof(float) * rt);
 	s->ix = malloc(sizeof(int) * 5 * (size_t)n1x);
 	s->iy = malloc(sizeof(int) * 5 * (size_t)n1y);
 	s->wts = malloc(sizeof(float[4]) << (s->lmax + 1));
-	if (!s->rtmp || !s->ix || !s->iy || !s->wts) {
+	if (!s->ix || !s->iy || !s->wts) {
 		pyramid_free(s);
 		error_set("out of memory");
 		return NULL;
@@ -310,12 +307,35 @@ HOT static void reduce_run(const float *restrict r, int j0, int k0, int k1,
 		                    q[2 * m + 3], q[2 * m + 4]);
 }
 
-/* REDUCE one channel along both axes.  IX/IY give, for each output sample,
- * the 5 input indices. */
-static void reduce_plane(const float *in, int inw, int inh, float *out,
-                         int outw, int outh, const int *ix, const int *iy,
-                         float *tmp)
+/* The x pass of REDUCE on input row R into T (OUTW samples): the run
+ * [KA, KB) of consecutive taps (reduce_run), the rest indexed. */
+static void reduce_row_x(const float *r, const int *ix, int outw, int ka,
+                         int kb, float *t)
 {
+	for (int k = 0; k < ka; k++) {
+		const int *i = ix + 5 * k;
+		t[k] = reduce5(r[i[0]], r[i[1]], r[i[2]], r[i[3]], r[i[4]]);
+	}
+	if (kb > ka)
+		reduce_run(r, ix[5 * ka], ka, kb, t);
+	for (int k = kb; k < outw; k++) {
+		const int *i = ix + 5 * k;
+		t[k] = reduce5(r[i[0]], r[i[1]], r[i[2]], r[i[3]], r[i[4]]);
+	}
+}
+
+/* Output rows made together by reduce_plane: the x pass of the input
+ * rows they read (about 2 STRIP + 3) goes to a small buffer that the y
+ * pass reads while it is in cache, and no plane-sized scratch is held. */
+#define REDUCE_STRIP 32
+
+/* REDUCE one channel along both axes.  IX/IY give, for each output sample,
+ * the 5 input indices.  An input row read by two strips is made twice,
+ * the same floats both times. */
+static int reduce_plane(const float *in, int inw, int inh, float *out,
+                        int outw, int outh, const int *ix, const int *iy)
+{
+	(void)inh;
 	/* The longest run of output samples whose taps are consecutive input
 	 * samples, two apart from sample to sample: [ka, kb). */
 	int ka = 0, kb = 0;
@@ -333,34 +353,59 @@ static void reduce_plane(const float *in, int inw, int inh, float *out,
 		}
 		k = e > k ? e : k + 1;
 	}
-#pragma omp parallel for schedule(dynamic, 16)
-	for (int y = 0; y < inh; y++) {
-		const float *r = in + (size_t)y * inw;
-		float *t = tmp + (size_t)y * outw;
-		for (int k = 0; k < ka; k++) {
-			const int *i = ix + 5 * k;
-			t[k] = reduce5(r[i[0]], r[i[1]], r[i[2]], r[i[3]], r[i[4]]);
+	int nstrips = (outh + REDUCE_STRIP - 1) / REDUCE_STRIP, failed = 0;
+#pragma omp parallel
+	{
+		float *buf = NULL;
+		size_t cap = 0;            /* rows BUF holds */
+#pragma omp for schedule(dynamic, 1) nowait
+		for (int st = 0; st < nstrips; st++) {
+			int k0 = st * REDUCE_STRIP;
+			int k1 = k0 + REDUCE_STRIP < outh ? k0 + REDUCE_STRIP : outh;
+			/* The input rows the strip reads: lo .. hi (a contiguous span
+			 * but at the reflected or clamped ends, where it is short). */
+			int lo = iy[5 * k0], hi = lo;
+			for (int k = k0; k < k1; k++)
+				for (int t = 0; t < 5; t++) {
+					int j = iy[5 * k + t];
+					lo = j < lo ? j : lo;
+					hi = j > hi ? j : hi;
+				}
+			size_t rows = (size_t)(hi - lo + 1);
+			if (rows > cap) {
+				float *nb = realloc(buf, sizeof(float) * rows * (size_t)outw);
+				if (!nb) {
+#pragma omp atomic write
+					failed = 1;
+					continue;
+				}
+				buf = nb;
+				cap = rows;
+			}
+			for (int y = lo; y <= hi; y++)
+				reduce_row_x(in + (size_t)y * inw, ix, outw, ka, kb,
+				             buf + (size_t)(y - lo) * outw);
+			for (int k = k0; k < k1; k++) {
+				const int *i = iy + 5 * k;
+				const float *r0 = buf + (size_t)(i[0] - lo) * outw,
+				            *r1 = buf + (size_t)(i[1] - lo) * outw,
+				            *r2 = buf + (size_t)(i[2] - lo) * outw,
+				            *r3 = buf + (size_t)(i[3] - lo) * outw,
+				            *r4 = buf + (size_t)(i[4] - lo) * outw;
+				float *o = out + (size_t)k * outw;
+				for (int x = 0; x < outw; x++)
+					o[x] = binom[0] * r0[x] + binom[1] * r1[x] +
+					       binom[2] * r2[x] + binom[3] * r3[x] +
+					       binom[4] * r4[x];
+			}
 		}
-		if (kb > ka)
-			reduce_run(r, ix[5 * ka], ka, kb, t);
-		for (int k = kb; k < outw; k++) {
-			const int *i = ix + 5 * k;
-			t[k] = reduce5(r[i[0]], r[i[1]], r[i[2]], r[i[3]], r[i[4]]);
-		}
+		free(buf);
 	}
-#pragma omp parallel for schedule(dynamic, 16)
-	for (int k = 0; k < outh; k++) {
-		const int *i = iy + 5 * k;
-		const float *r0 = tmp + (size_t)i[0] * outw,
-		            *r1 = tmp + (size_t)i[1] * outw,
-		            *r2 = tmp + (size_t)i[2] * outw,
-		            *r3 = tmp + (size_t)i[3] * outw,
-		            *r4 = tmp + (size_t)i[4] * outw;
-		float *o = out + (size_t)k * outw;
-		for (int x = 0; x < outw; x++)
-			o[x] = binom[0] * r0[x] + binom[1] * r1[x] + binom[2] * r2[x] +
-			       binom[3] * r3[x] + binom[4] * r4[x];
+	if (failed) {
+		error_set("out of memory");
+		return -1;
 	}
+	return 0;
 }
 
 /* Input indices of REDUCE to level L+1 along axis A: from the region with
@@ -395,8 +440,11 @@ static int pyramid_descend(struct pyramid *s, const struct field *base)
 		float *out = mem_alloc(sizeof(float) * (size_t)nx * (size_t)ny);
 		if (!out)
 			return -1;
-		reduce_plane(L ? s->cur[c] : src[c], inw, inh, out, nx, ny, s->ix,
-		             s->iy, s->rtmp);
+		if (reduce_plane(L ? s->cur[c] : src[c], inw, inh, out, nx, ny, s->ix,
+		                 s->iy) < 0) {
+			mem_release(out);
+			return -1;
+		}
 		mem_release(s->cur[c]);
 		s->cur[c] = out;
 	}
