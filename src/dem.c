@@ -171,11 +171,16 @@ static bool any_not_finite(const float *z, size_t n)
 	return bad != 0;
 }
 
+/* Blocks of more cells than this are scanned the general way, in bands
+ * of rows: a GeoTIFF written as one strip would otherwise be read whole. */
+#define SCAN_BLOCK_MAX ((size_t)4 << 20)
+
 /* dem_may_have_holes() for a Float32 GeoTIFF band: block by block
  * straight from the driver into one buffer (what RasterIO would copy out
  * of the block cache, without the cache's fresh pages and the copy),
  * only the valid part of edge blocks.  1 when the band is not such a
- * band (the caller reads it the general way). */
+ * band, or its blocks are too large (the caller reads it the general
+ * way). */
 static int holes_by_block(struct dem *d, bool *holes)
 {
 	GDALDriverH drv = GDALGetDatasetDriver(d->ds);
@@ -184,7 +189,7 @@ static int holes_by_block(struct dem *d, bool *holes)
 		return 1;
 	int bw, bh;
 	GDALGetBlockSize(d->band, &bw, &bh);
-	if (bw < 1 || bh < 1)
+	if (bw < 1 || bh < 1 || (size_t)bw * (size_t)bh > SCAN_BLOCK_MAX)
 		return 1;
 	float *z = malloc(sizeof(float) * (size_t)bw * (size_t)bh);
 	if (!z)
@@ -231,8 +236,8 @@ int dem_may_have_holes(struct dem *d, bool *holes)
 	for (int y = 0; y < d->height && !*holes && rc == 0; y += rows) {
 		int n = y + rows <= d->height ? rows : d->height - y;
 		rc = dem_read(d, 0, y, d->width, n, z, (size_t)d->width);
-		for (size_t i = 0; rc == 0 && i < (size_t)d->width * n && !*holes; i++)
-			*holes = isnan(z[i]);
+		if (rc == 0)
+			*holes = any_not_finite(z, (size_t)d->width * n);
 	}
 	free(z);
 	return rc;

@@ -263,10 +263,11 @@ static void make_job(const struct options *o, struct dem *d,
 	job->wy0 = win[1];
 	job->ww = win[2];
 	job->wh = win[3];
-	/* GDAL's block cache (an eighth of the limit, opt_copy_cache) and
-	 * the process itself (libraries, about 64 MiB) come out of the same
+	/* GDAL's block cache (its largest share, opt_copy_cache) and the
+	 * process itself (libraries, about 64 MiB) come out of the same
 	 * budget. */
-	job->mem_limit = o->mem_limit * 7.0 / 8.0 - 64.0 * 1024 * 1024;
+	job->mem_limit = o->mem_limit - opt_copy_cache(o->mem_limit) -
+	                 64.0 * 1024 * 1024;
 	if (job->mem_limit < o->mem_limit / 2) /* small limits: tiles first */
 		job->mem_limit = o->mem_limit / 2;
 	job->block_sink = block_sink;

@@ -332,10 +332,9 @@ static void reduce_row_x(const float *r, const int *ix, int outw, int ka,
 /* REDUCE one channel along both axes.  IX/IY give, for each output sample,
  * the 5 input indices.  An input row read by two strips is made twice,
  * the same floats both times. */
-static int reduce_plane(const float *in, int inw, int inh, float *out,
-                        int outw, int outh, const int *ix, const int *iy)
+static int reduce_plane(const float *in, int inw, float *out, int outw,
+                        int outh, const int *ix, const int *iy)
 {
-	(void)inh;
 	/* The longest run of output samples whose taps are consecutive input
 	 * samples, two apart from sample to sample: [ka, kb). */
 	int ka = 0, kb = 0;
@@ -432,7 +431,7 @@ static int pyramid_descend(struct pyramid *s, const struct field *base)
 {
 	int L = s->level;
 	int nx = s->ax.len[L + 1], ny = s->ay.len[L + 1];
-	int inw = s->ax.len[L], inh = s->ay.len[L];
+	int inw = s->ax.len[L];
 	reduce_index(&s->ax, L, s->ix);
 	reduce_index(&s->ay, L, s->iy);
 	const float *src[3] = { base->p, base->q, base->w };
@@ -440,7 +439,7 @@ static int pyramid_descend(struct pyramid *s, const struct field *base)
 		float *out = mem_alloc(sizeof(float) * (size_t)nx * (size_t)ny);
 		if (!out)
 			return -1;
-		if (reduce_plane(L ? s->cur[c] : src[c], inw, inh, out, nx, ny, s->ix,
+		if (reduce_plane(L ? s->cur[c] : src[c], inw, out, nx, ny, s->ix,
 		                 s->iy) < 0) {
 			mem_release(out);
 			return -1;
@@ -581,6 +580,41 @@ static int level_blur_rows(const struct pyramid *s, int L, double sigma,
 	return rc;
 }
 
+/* The held field brought to level L (made from BASE as needed), and
+ * that level's plane as its own little raster LG: its edges are the
+ * clamped zone, farther out than anything kept. */
+static int level_reach(struct pyramid *s, const struct field *base, int L,
+                       struct grid *lg)
+{
+	s->nch = base->w ? 3 : 2;
+	while (s->level < L)
+		if (pyramid_descend(s, base) < 0)
+			return -1;
+	*lg = (struct grid){ s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
+	                     s->ay.len[L], NULL };
+	return 0;
+}
+
+/* The residual blur's kernels at level L, one per axis, on square or
+ * uniform ground: RES (square pixels), else each direction's from
+ * SIGMA. */
+static int level_kernels(const struct pyramid *s, int L, double sigma,
+                         double res, struct gauss *kx, struct gauss *ky)
+{
+	double resx = res, resy = res;
+	if (!ground_square(&s->gr)) {
+		resx = residual_at(sigma * s->gr.fx[0], L);
+		resy = residual_at(sigma * s->gr.fy[0], L);
+	}
+	if (gauss_make(resx, s->ax.len[L], kx) < 0)
+		return -1;
+	if (gauss_make(resy, s->ay.len[L], ky) < 0) {
+		gauss_free(kx);
+		return -1;
+	}
+	return 0;
+}
+
 /* Channel C of the field at level L (made from BASE as needed) blurred
  * by the residual RES (square pixels; else each direction's and row's
  * from SIGMA) into the level plane OUT. */
@@ -588,28 +622,14 @@ static int level_blur(struct pyramid *s, const struct field *base, int L,
                       double sigma, double res, int c, const struct rect *need,
                       float *out)
 {
-	s->nch = base->w ? 3 : 2;
-	while (s->level < L)
-		if (pyramid_descend(s, base) < 0)
-			return -1;
-	/* The level plane is its own little raster: its edges are the clamped
-	 * zone, farther out than anything kept. */
-	struct grid lg = { s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
-	                   s->ay.len[L], NULL };
+	struct grid lg;
+	if (level_reach(s, base, L, &lg) < 0)
+		return -1;
 	if (!ground_square(&s->gr) && !s->gr.uniform)
 		return level_blur_rows(s, L, sigma, s->cur[c], &lg, need, out);
-	double resx = res, resy = res;
-	if (!ground_square(&s->gr)) {
-		resx = residual_at(sigma * s->gr.fx[0], L);
-		resy = residual_at(sigma * s->gr.fy[0], L);
-	}
-	struct gauss kx, ky = { 0 };
-	if (gauss_make(resx, s->ax.len[L], &kx) < 0)
+	struct gauss kx, ky;
+	if (level_kernels(s, L, sigma, res, &kx, &ky) < 0)
 		return -1;
-	if (gauss_make(resy, s->ay.len[L], &ky) < 0) {
-		gauss_free(&kx);
-		return -1;
-	}
 	int rc = gauss_blur(s->cur[c], out, &lg, need, &kx, &ky);
 	gauss_free(&kx);
 	gauss_free(&ky);
@@ -706,24 +726,11 @@ static int pyramid_keep(void *state, const struct field *base, int i,
 	/* One kernel per axis (square or uniform ground): all channels
 	 * blurred at once straight into the kept samples. */
 	if (ground_square(&s->gr) || s->gr.uniform) {
-		s->nch = nch;
-		while (s->level < L)
-			if (pyramid_descend(s, base) < 0)
-				return -1;
-		struct grid lg = { s->ax.len[L], s->ay.len[L], 0, 0, s->ax.len[L],
-		                   s->ay.len[L], NULL };
-		double resx = res, resy = res;
-		if (!ground_square(&s->gr)) {
-			resx = residual_at(sigma * s->gr.fx[0], L);
-			resy = residual_at(sigma * s->gr.fy[0], L);
-		}
-		struct gauss kx, ky = { 0 };
-		if (gauss_make(resx, s->ax.len[L], &kx) < 0)
+		struct grid lg;
+		struct gauss kx, ky;
+		if (level_reach(s, base, L, &lg) < 0 ||
+		    level_kernels(s, L, sigma, res, &kx, &ky) < 0)
 			return -1;
-		if (gauss_make(resy, s->ay.len[L], &ky) < 0) {
-			gauss_free(&kx);
-			return -1;
-		}
 		const float *ins[3] = { s->cur[0], s->cur[1], s->cur[2] };
 		int rc = gauss_blur_into(ins, s->kept[i].c, nch, &lg, &lr, &kx, &ky,
 		                         (size_t)kw, lr.x0, lr.y0);
