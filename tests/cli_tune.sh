@@ -232,7 +232,7 @@ sys.exit(0 if ok else 1)' "$want" "$frag"; then
 }
 probe "readout at 100,80" "b=6&z=2&a=40" 100 80
 probe "readout at 7,200, duotone" "colormap=duotone&az2=120&alt=30" 7 200
-probe "readout at 279,0, toon" "method=toon&a=5" 279 0
+probe "readout at 279,0, lambert" "method=lambert&az=200&alt=35" 279 0
 
 # The file name is escaped in the HTML and in the script's data.
 NAME='x<script>alert(1)<!--&"q'"'"'.tif'
