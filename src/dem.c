@@ -136,6 +136,21 @@ void dem_close(struct dem *d)
 	free(d);
 }
 
+/* NaN for each of the W cells of ROW that is not finite (all exponent
+ * bits set) or, with USE_ND, equal to ND; without a branch, so that it
+ * vectorises. */
+static void mark_nodata(float *row, int w, bool use_nd, float nd)
+{
+	const float nan = NAN;
+	for (int c = 0; c < w; c++) {
+		float v = row[c];
+		uint32_t u;
+		memcpy(&u, &v, sizeof u);
+		bool bad = (u & 0x7f800000u) == 0x7f800000u || (use_nd && v == nd);
+		row[c] = bad ? nan : v;
+	}
+}
+
 int dem_read(struct dem *d, int x0, int y0, int w, int h, float *z,
              size_t stride)
 {
@@ -148,15 +163,9 @@ int dem_read(struct dem *d, int x0, int y0, int w, int h, float *z,
 		return -1;
 	}
 	/* The nodata value compared as the float it becomes once read. */
-	float nd = (float)d->nodata;
-	bool nd_nan = d->has_nodata && isnan(d->nodata);
-	for (int r = 0; r < h; r++) {
-		float *row = z + (size_t)r * stride;
-		for (int c = 0; c < w; c++)
-			if (!isfinite(row[c]) ||
-			    (d->has_nodata && !nd_nan && row[c] == nd))
-				row[c] = NAN;
-	}
+	bool use_nd = d->has_nodata && !isnan(d->nodata);
+	for (int r = 0; r < h; r++)
+		mark_nodata(z + (size_t)r * stride, w, use_nd, (float)d->nodata);
 	return 0;
 }
 

@@ -2,6 +2,9 @@
  * edge rule. */
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "normals.h"
 
@@ -201,8 +204,22 @@ void normals_curvature_row(const float *up, const float *mid,
 	}
 }
 
+/* Whether any of the W cells of ZX, ZY is steeper than NORMALS_STEEPEST:
+ * a loop without an exit, so that it vectorises (NaN is not steeper). */
+HOT static bool any_steeper(const double *restrict zx,
+                            const double *restrict zy, int w)
+{
+	int any = 0;
+	for (int x = 0; x < w; x++)
+		any |= (fabs(zx[x]) > NORMALS_STEEPEST) |
+		       (fabs(zy[x]) > NORMALS_STEEPEST);
+	return any != 0;
+}
+
 void normals_bound_slopes(double *zx, double *zy, int w)
 {
+	if (!any_steeper(zx, zy, w))
+		return;
 	for (int x = 0; x < w; x++) {
 		double a = zx[x], b = zy[x];
 		if (!(fabs(a) > NORMALS_STEEPEST || fabs(b) > NORMALS_STEEPEST))
@@ -215,4 +232,77 @@ void normals_bound_slopes(double *zx, double *zy, int w)
 		zx[x] = a / g * NORMALS_STEEPEST;
 		zy[x] = b / g * NORMALS_STEEPEST;
 	}
+}
+
+/* A slope as the float the fields hold: at most 1e15 (vertical for every
+ * purpose), so that sums and squares of slopes in the blurs and the
+ * normalisation never overflow a float, whatever the heights. */
+static inline float slope_float(double v)
+{
+	return (float)(v > 1e15 ? 1e15 : v < -1e15 ? -1e15 : v);
+}
+
+/* normals_field_row() with or without the weight (HAS_W a constant at
+ * each call); branch-free, so that it vectorises. */
+static inline __attribute__((always_inline)) void
+field_cells(const double *restrict zx, const double *restrict zy, int w,
+            float *restrict p, float *restrict q, float *restrict wt,
+            int has_w)
+{
+	for (int x = 0; x < w; x++) {
+		double a = zx[x], b = zy[x];
+		bool ok = a == a;
+		p[x] = ok ? slope_float(-a) : 0.0f;
+		q[x] = ok ? slope_float(-b) : 0.0f;
+		if (has_w)
+			wt[x] = ok ? 1.0f : 0.0f;
+	}
+}
+
+/* The largest |zx| or |zy| of the cells whose zx is not NaN, as the bits
+ * of the doubles: those of doubles >= 0 order as integers do, and an
+ * integer maximum vectorises where a double one does not. */
+HOT static double steepest_row(const double *restrict zx,
+                               const double *restrict zy, int w)
+{
+	const int64_t abs = INT64_MAX, inf = 0x7ff0000000000000;
+	int64_t best = 0;
+	for (int x = 0; x < w; x++) {
+		int64_t u, v;
+		memcpy(&u, zx + x, sizeof u);
+		memcpy(&v, zy + x, sizeof v);
+		u &= abs;
+		v &= abs;
+		int64_t m = u > v ? u : v;
+		m = u <= inf ? m : 0;
+		best = m > best ? m : best;
+	}
+	double d;
+	memcpy(&d, &best, sizeof d);
+	return d;
+}
+
+HOT static void field_row_w(const double *restrict zx,
+                            const double *restrict zy, int w,
+                            float *restrict p, float *restrict q,
+                            float *restrict wt)
+{
+	field_cells(zx, zy, w, p, q, wt, 1);
+}
+
+HOT static void field_row_1(const double *restrict zx,
+                            const double *restrict zy, int w,
+                            float *restrict p, float *restrict q)
+{
+	field_cells(zx, zy, w, p, q, NULL, 0);
+}
+
+double normals_field_row(const double *zx, const double *zy, int w,
+                         bool count, float *p, float *q, float *wt)
+{
+	if (wt)
+		field_row_w(zx, zy, w, p, q, wt);
+	else
+		field_row_1(zx, zy, w, p, q);
+	return count ? steepest_row(zx, zy, w) : 0.0;
 }

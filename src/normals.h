@@ -29,6 +29,14 @@ void normals_extrapolate_row(const float *edge, const float *inner, int w,
 #define NORMALS_STEEPEST 1e15
 void normals_bound_slopes(double *zx, double *zy, int w);
 
+/* The finest field's row m_0 = (-w zx, -w zy, w) from the W slopes ZX,
+ * ZY (after normals_bound_slopes; NaN at nodata): P = -zx and Q = -zy as
+ * floats of at most 1e15 in magnitude, 0 at nodata, and the weight WT (1,
+ * or 0 at nodata) unless WT is NULL.  Returns the largest |zx| or |zy| of
+ * the row's cells with data when COUNT, else 0. */
+double normals_field_row(const double *zx, const double *zy, int w,
+                         bool count, float *p, float *q, float *wt);
+
 /* Horn's slopes of one row from three padded rows (UP is north).  TOP and
  * BOTTOM say that UP or DOWN is an extrapolated row, LEFT and RIGHT that
  * the row's first or last cell is on the raster's edge; at the four

@@ -152,13 +152,22 @@ static int region_read(struct region *r)
 {
 	const struct grid *g = &r->g;
 	size_t stride = (size_t)g->w + 2;
-	size_t n = stride * ((size_t)g->h + 2);
-	for (size_t i = 0; i < n; i++)
-		r->hz[i] = NAN;
 	int x0 = g->x0 > 0 ? g->x0 - 1 : 0, y0 = g->y0 > 0 ? g->y0 - 1 : 0;
 	int x1 = g->x0 + g->w < g->raster_w ? g->x0 + g->w + 1 : g->raster_w;
 	int y1 = g->y0 + g->h < g->raster_h ? g->y0 + g->h + 1 : g->raster_h;
-	float *dst = r->hz + (size_t)(y0 - g->y0 + 1) * stride + (x0 - g->x0 + 1);
+	/* NaN where the read does not reach: the rows above and below it,
+	 * and the columns left and right of it in its rows. */
+	int ra = y0 - g->y0 + 1, rb = y1 - g->y0 + 1;
+	int ca = x0 - g->x0 + 1, cb = x1 - g->x0 + 1;
+	for (int y = 0; y < g->h + 2; y++) {
+		float *row = r->hz + (size_t)y * stride;
+		bool out = y < ra || y >= rb;
+		for (int x = 0; x < (out ? (int)stride : ca); x++)
+			row[x] = NAN;
+		for (int x = cb; !out && x < (int)stride; x++)
+			row[x] = NAN;
+	}
+	float *dst = r->hz + (size_t)ra * stride + ca;
 	double t0 = timing_now();
 	int rc = read_heights(r->job, x0, y0, x1 - x0, y1 - y0, dst, stride);
 	timing_add(TIMING_READ, t0);
@@ -300,14 +309,6 @@ static int region_single(struct region *r, int cx, int cy, int cw, int ch,
 	return 0;
 }
 
-/* A slope as the float the fields hold: at most 1e15 (vertical for every
- * purpose), so that sums and squares of slopes in the blurs and the
- * normalisation never overflow a float, whatever the heights. */
-static inline float slope_float(double v)
-{
-	return (float)(v > 1e15 ? 1e15 : v < -1e15 ? -1e15 : v);
-}
-
 /* The finest field m_0 = (-w zx, -w zy, w) of the region, rows in
  * parallel, each thread with its own scratch. */
 static int base_field(struct region *r, struct field *base)
@@ -333,16 +334,10 @@ static int base_field(struct region *r, struct field *base)
 			 * their geometry: not counted. */
 			int Y = r->g.y0 + y;
 			bool count = r->job->dx[Y] >= 0.01 * r->job->dy[Y];
-			for (int x = 0; x < w; x++) {
-				int ok = !isnan(s.zx[x]);
-				double ax = fabs(s.zx[x]), ay = fabs(s.zy[x]);
-				if (ok && count && (ax > steepest || ay > steepest))
-					steepest = ax > ay ? ax : ay;
-				base->p[off + x] = ok ? slope_float(-s.zx[x]) : 0.0f;
-				base->q[off + x] = ok ? slope_float(-s.zy[x]) : 0.0f;
-				if (base->w)
-					base->w[off + x] = ok ? 1.0f : 0.0f;
-			}
+			double m = normals_field_row(s.zx, s.zy, w, count, base->p + off,
+			                             base->q + off,
+			                             base->w ? base->w + off : NULL);
+			steepest = m > steepest ? m : steepest;
 		}
 		if (ok_s)
 			slopes_close(&s);
