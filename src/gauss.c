@@ -184,35 +184,69 @@ static void pad_columns(const float *row, const struct grid *g, int a, int b,
 		                       : row[grid_index(i, g->x0, w, g->raster_w)];
 }
 
-/* Rows of output made together: the x pass runs on them and their 2r
- * neighbours into a small buffer that the y pass then reads while it is
- * still in cache, and no raster-sized scratch is needed. */
-#define STRIP 64
+/* The x pass of input row T (reflected, clamped) into O: columns
+ * XA - RX .. XA + NW - 1 + RX of it, the cells [XL, XR) straight from the
+ * row, those nearer its ends than RX from a padded copy (PAD) of the
+ * columns they read. */
+static void x_pass_row(const float *in, const struct grid *g, int t, int xa,
+                       int nw, const struct gauss *kx, int xl, int xr,
+                       float *pad, float *o)
+{
+	int rx = kx->r, lo = xa - rx;
+	const float *row =
+	    in + (size_t)grid_index(t, g->y0, g->h, g->raster_h) * g->w;
+	if (xr > xl)
+		convolve_row(row + xa + xl, o + xl, xr - xl, kx->k, rx);
+	if (xl > 0)
+		pad_columns(row, g, lo, xa + xl + rx, lo, pad);
+	if (xr < nw)
+		pad_columns(row, g, xa + xr - rx, xa + nw + rx, lo, pad);
+	if (xl > 0)
+		convolve_row(pad + rx, o, xl, kx->k, rx);
+	if (xr < nw)
+		convolve_row(pad + rx + xr, o + xr, nw - xr, kx->k, rx);
+}
+
+/* A work item is a run of output rows, made top to bottom: the x pass of
+ * each input row goes into a ring of 2r + 1 rows, once, and the y pass
+ * reads the ring while it is in cache; no raster-sized scratch is
+ * needed.  Runs of at most RUN_MAX rows, fewer where that leaves too few
+ * items to share among the threads (the floats are the same either
+ * way). */
+#define RUN_MAX 256
+#define RUN_MIN 32
 
 int gauss_blur_into(const float *const *ins, float *const *outs, int np,
                     const struct grid *g, const struct rect *need,
                     const struct gauss *kx, const struct gauss *ky,
                     size_t ostride, int ox, int oy)
 {
-	int failed = 0, w = g->w, h = g->h, r = ky->r, rx = kx->r;
-	struct rect all = { 0, 0, w, h };
+	int failed = 0, w = g->w, r = ky->r, rx = kx->r;
+	struct rect all = { 0, 0, w, g->h };
 	const struct rect *n = need ? need : &all;
 	int xa = n->x0, nw = n->x1 - n->x0, ya = n->y0, nh = n->y1 - n->y0;
 	if (nw <= 0 || nh <= 0)
 		return 0;
-	int nstrips = (nh + STRIP - 1) / STRIP;
-	/* Each thread's strip buffer and padded row, in one buffer of the
-	 * pool: made once per run, not faulted in afresh at every call. */
 #ifdef _OPENMP
 	int nt = omp_get_max_threads();
 #else
 	int nt = 1;
 #endif
-	size_t per = ((size_t)nw * (STRIP + 2 * r) + (size_t)(nw + 2 * rx) + 15) /
-	             16 * 16;
+	long run = (long)nh * np / (4L * nt);
+	run = run > RUN_MAX ? RUN_MAX : run < RUN_MIN ? RUN_MIN : run;
+	int nruns = (int)((nh + run - 1) / run), ring = 2 * r + 1;
+	/* Each thread's ring and padded row, in one buffer of the pool: made
+	 * once per run, not faulted in afresh at every call. */
+	size_t per = ((size_t)nw * ring + (size_t)(nw + 2 * rx) + 15) / 16 * 16;
 	float *scratch = mem_alloc(sizeof(float) * per * (size_t)nt);
 	if (!scratch)
 		return -1;
+	/* The cells [xl, xr) of the x pass that read no column past the
+	 * region's ends. */
+	int xl = rx - xa > 0 ? rx - xa : 0, xr = w - xa - rx;
+	xl = xl < nw ? xl : nw;
+	xr = xr < nw ? xr : nw;
+	xr = xr > xl ? xr : xl;
 #pragma omp parallel
 	{
 #ifdef _OPENMP
@@ -222,53 +256,35 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 #endif
 		bool own = id >= nt;
 		float *buf = own ? malloc(sizeof(float) * per) : scratch + per * id;
-		float *pad = buf ? buf + (size_t)nw * (STRIP + 2 * r) : NULL;
-		const float **rows = malloc(sizeof(float *) * (size_t)(2 * r + 1));
+		float *pad = buf ? buf + (size_t)nw * ring : NULL;
+		const float **rows = malloc(sizeof(float *) * (size_t)ring);
 		if (!buf || !rows) {
 #pragma omp atomic write
 			failed = 1;
 		}
 #pragma omp for schedule(dynamic, 1) nowait
-		for (int it = 0; it < np * nstrips; it++) {
+		for (int it = 0; it < np * nruns; it++) {
 			if (!buf || !rows)
 				continue;
-			int s = it % nstrips;
-			const float *in = ins[it / nstrips];
-			float *out = outs[it / nstrips];
-			int y0 = ya + s * STRIP;
-			int y1 = y0 + STRIP < ya + nh ? y0 + STRIP : ya + nh;
-			/* x pass of rows y0 - r .. y1 - 1 + r (reflected, clamped),
-			 * columns xa - rx .. xa + nw - 1 + rx: the cells [xl, xr)
-			 * straight from the row, those nearer its ends than rx
-			 * from a padded copy of the columns they read */
-			int xl = rx - xa > 0 ? rx - xa : 0, xr = w - xa - rx;
-			xl = xl < nw ? xl : nw;
-			xr = xr < nw ? xr : nw;
-			xr = xr > xl ? xr : xl;
-			int lo = xa - rx;
-			for (int t = y0 - r; t < y1 + r; t++) {
-				const float *row =
-				    in + (size_t)grid_index(t, g->y0, h, g->raster_h) * w;
-				float *o = buf + (size_t)(t - y0 + r) * nw;
-				if (xr > xl)
-					convolve_row(row + xa + xl, o + xl, xr - xl, kx->k, rx);
-				if (xl > 0)
-					pad_columns(row, g, lo, xa + xl + rx, lo, pad);
-				if (xr < nw)
-					pad_columns(row, g, xa + xr - rx, xa + nw + rx, lo, pad);
-				if (xl > 0)
-					convolve_row(pad + rx, o, xl, kx->k, rx);
-				if (xr < nw)
-					convolve_row(pad + rx + xr, o + xr, nw - xr, kx->k, rx);
-			}
-			/* y pass: each output row a weighted sum of buffered rows */
+			int s = it % nruns;
+			const float *in = ins[it / nruns];
+			float *out = outs[it / nruns];
+			int y0 = ya + s * (int)run;
+			int y1 = y0 + run < ya + nh ? y0 + (int)run : ya + nh;
+			/* input row t is in slot (t - y0 + r) mod ring */
+#define SLOT(t) (buf + (size_t)(((t) - y0 + r) % ring) * nw)
+			for (int t = y0 - r; t < y0 + r; t++)
+				x_pass_row(in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
 			for (int y = y0; y < y1; y++) {
-				for (int k = 0; k <= 2 * r; k++)
-					rows[k] = buf + (size_t)(y - y0 + k) * nw;
+				x_pass_row(in, g, y + r, xa, nw, kx, xl, xr, pad,
+				           SLOT(y + r));
+				for (int k = 0; k < ring; k++)
+					rows[k] = SLOT(y - r + k);
 				convolve_rows(rows,
 				              out + (size_t)(y - oy) * ostride + (xa - ox),
 				              nw, ky->k, r);
 			}
+#undef SLOT
 		}
 		if (own)
 			free(buf);
