@@ -23,26 +23,33 @@ static struct {
 	int n;
 } pool = { PTHREAD_MUTEX_INITIALIZER, { 0 }, 0 };
 
+/* The smallest pooled buffer of at least SIZE bytes and at most twice
+ * that, or NULL. */
 static struct head *pool_take(size_t size)
 {
-	struct head *h = NULL;
+	int best = -1;
 	pthread_mutex_lock(&pool.lock);
-	for (int i = 0; i < pool.n; i++)
-		if (pool.free[i]->size == size) {
-			h = pool.free[i];
-			pool.free[i] = pool.free[--pool.n];
-			break;
-		}
+	for (int i = 0; i < pool.n; i++) {
+		size_t s = pool.free[i]->size;
+		if (s >= size && s / 2 <= size &&
+		    (best < 0 || s < pool.free[best]->size))
+			best = i;
+	}
+	struct head *h = best < 0 ? NULL : pool.free[best];
+	if (h)
+		pool.free[best] = pool.free[--pool.n];
 	pthread_mutex_unlock(&pool.lock);
 	return h;
 }
 
 void *mem_alloc(size_t size)
 {
-	/* A pooled buffer's size is rounded up to whole huge pages: the
-	 * buffers of a kind differ by a row or a column from tile to tile (a
-	 * pyramid level's extent depends on the tile's alignment), and would
-	 * otherwise each stay in the pool, unused, for the rest of the run. */
+	/* A pooled buffer's size is rounded up to whole huge pages, and a
+	 * request takes the smallest pooled buffer that holds it: the buffers
+	 * of a kind differ from tile to tile (a pyramid level's extent
+	 * depends on the tile's alignment, and is larger where the region
+	 * meets the raster's edge), and would otherwise each stay in the
+	 * pool, unused, for the rest of the run. */
 	if (size >= POOLED) {
 		size = (size + sizeof(struct head) + HUGE_PAGE - 1) / HUGE_PAGE *
 		       HUGE_PAGE - sizeof(struct head);

@@ -6,7 +6,7 @@
 
 /* SIZE bytes, 64-byte aligned.  Buffers of several MiB are offered to the
  * kernel as transparent huge pages and, once released, kept in a small
- * pool for the next request of the same size in whole huge pages (2 MiB):
+ * pool for the next request that fits, in whole huge pages (2 MiB):
  * tiles of one render ask for about the same buffers again and again, and
  * this way the pages are touched (and faulted in) once per run, not once
  * per tile.  NULL with

@@ -18,9 +18,11 @@
  *
  * Borders: level 1 is computed from the finest field with the reference's
  * half-sample reflection at the raster's edges, over a domain that extends
- * past the region held in memory by a margin; levels 2 and up clamp at
- * that domain's edge, and the margin is wide enough that nothing from
- * there reaches a pixel the renderer keeps.  The domain starts at a
+ * past the region held in memory by a margin where the region meets the
+ * raster's edge (and stops at the region's other ends); levels 2 and up
+ * clamp at that domain's edge, and the margin and the halo are wide
+ * enough that nothing from there reaches a pixel the renderer keeps.  The
+ * domain starts at a
  * multiple of 2^Lmax in raster coordinates, so every level's samples sit
  * at the same raster positions whatever the region: tiles of a raster
  * give bit for bit the pixels of the whole render.
@@ -185,6 +187,13 @@ static long floor_div(long a, long b)
 	return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
+/* The domain along one axis: the region, and MARGIN past each end of it
+ * that is an end of the raster, where the reference's reflection gives
+ * true values that the region's pixels near the raster's edge read.  Past
+ * an end inside the raster it would hold only values that read the
+ * region's clamped edge, which the halo keeps away from every pixel kept
+ * (smooth.h), clamped or reflected there instead: so it stops at the
+ * region's end, rounded out to whole samples of level LMAX. */
 static void axis_plan(struct axis *a, int x0, int n, int nr, long margin,
                       int lmax)
 {
@@ -192,8 +201,8 @@ static void axis_plan(struct axis *a, int x0, int n, int nr, long margin,
 	a->x0 = x0;
 	a->n = n;
 	a->nr = nr;
-	a->origin = floor_div(x0 - margin, step) * step;
-	long last = x0 + n - 1 + margin;
+	a->origin = floor_div(x0 - (x0 == 0 ? margin : 0), step) * step;
+	long last = x0 + n - 1 + (x0 + n >= nr ? margin : 0);
 	long top = floor_div(last - a->origin + step - 1, step);
 	a->len[0] = n;
 	for (int l = 1; l <= lmax; l++)
