@@ -21,6 +21,8 @@
 #include "render.h"
 #include "timing.h"
 
+struct prefetch;
+
 /* One region being rendered. */
 struct region {
 	const struct render_job *job;
@@ -28,7 +30,14 @@ struct region {
 	int holes;
 	float *hz;             /* heights with a 1-cell border: (w+2) x (h+2) */
 	double steepest;       /* the largest |slope| seen, over all tiles */
+	/* A multiscale region's heights are done with once its finest field
+	 * is made: then NEXT (when set) starts reading the next region at
+	 * (NEXT_X0, NEXT_Y0) into HZ, while this one is smoothed and shaded. */
+	struct prefetch *next;
+	int next_x0, next_y0;
 };
+
+static void heights_done(struct region *r);
 
 /* Where each plane of render_planes() is. */
 struct planes {
@@ -250,13 +259,17 @@ static void slopes_row(const struct region *r, struct slopes *s, int y)
 		                      j->zfactor, j->dx[Y], j->dy[Y], j->zt, s->hl);
 }
 
+/* A region of tiling T; with HEIGHTS, its own heights buffer (else it
+ * reads into one it is given). */
 static int region_open(struct region *r, const struct render_job *job,
-                       const struct tiles *t, int holes)
+                       const struct tiles *t, int holes, bool heights)
 {
 	memset(r, 0, sizeof *r);
 	r->job = job;
 	r->holes = holes;
 	r->g = (struct grid){ t->rw, t->rh, 0, 0, job->w, job->h, job->ground };
+	if (!heights)
+		return 0;
 	size_t pw = (size_t)t->rw + 2;
 	r->hz = mem_alloc(sizeof(float) * pw * ((size_t)t->rh + 2));
 	return r->hz ? 0 : -1;
@@ -345,6 +358,73 @@ static int base_field(struct region *r, struct field *base)
 	}
 	r->steepest = fmax(r->steepest, steepest);
 	return failed ? -1 : 0;
+}
+
+/* The finest field's rows for smooth_method.prepare_rows: each made
+ * from the heights as base_field() makes it, the part of an owned row
+ * inside F kept in BASE (F's cells, FW wide), and the steepest slope of
+ * the owned rows. */
+struct base_rows {
+	struct region *r;
+	struct field *base;
+	struct rect f;
+	pthread_mutex_t lock;
+	double steepest, gradient;   /* merged as makers close */
+};
+
+struct base_maker {
+	struct base_rows *br;
+	struct slopes s;
+	double steepest, gradient;
+};
+
+static void *base_rows_open(void *data)
+{
+	struct base_maker *m = calloc(1, sizeof *m);
+	if (!m)
+		return NULL;
+	m->br = data;
+	if (slopes_open(&m->s, m->br->r->g.w) < 0) {
+		free(m);
+		return NULL;
+	}
+	return m;
+}
+
+static void base_rows_row(void *maker, int y, bool owner, float *p, float *q,
+                          float *wt)
+{
+	struct base_maker *m = maker;
+	const struct base_rows *br = m->br;
+	const struct region *r = br->r;
+	double t0 = timing_now();
+	slopes_row(r, &m->s, y);
+	int Y = r->g.y0 + y;
+	bool count = owner && r->job->dx[Y] >= 0.01 * r->job->dy[Y];
+	double st = normals_field_row(m->s.zx, m->s.zy, r->g.w, count, p, q, wt);
+	m->steepest = st > m->steepest ? st : m->steepest;
+	if (owner && y >= br->f.y0 && y < br->f.y1) {
+		int fw = br->f.x1 - br->f.x0;
+		size_t o = (size_t)(y - br->f.y0) * fw, n = sizeof(float) * fw;
+		memcpy(br->base->p + o, p + br->f.x0, n);
+		memcpy(br->base->q + o, q + br->f.x0, n);
+		if (br->base->w)
+			memcpy(br->base->w + o, wt + br->f.x0, n);
+	}
+	if (timing_on)
+		m->gradient += timing_now() - t0;
+}
+
+static void base_rows_close(void *maker)
+{
+	struct base_maker *m = maker;
+	struct base_rows *br = m->br;
+	pthread_mutex_lock(&br->lock);
+	br->steepest = m->steepest > br->steepest ? m->steepest : br->steepest;
+	br->gradient += m->gradient;
+	pthread_mutex_unlock(&br->lock);
+	slopes_close(&m->s);
+	free(m);
 }
 
 /* Attention's end of eq. 5: with the weights renormalised per cell,
@@ -470,13 +550,25 @@ struct shading {
 	const struct render_job *job;
 	struct planes pl;
 	int cx, cy, cw, ch, w;
+	/* The full-resolution fields' grid: region cells [FX0, FX0 + FW) x
+	 * [FY0, ...), rows FW floats apart (the region, or the part of it
+	 * they are read in). */
+	int fx0, fy0, fw;
 	float *band;               /* the core's planes, BSTRIDE, BPLANE */
 	size_t bstride, bplane;
 	float *term;               /* layers, attention: per core cell */
 	float *dist, *norm;        /* attention, per core cell */
 	struct attention att;
-	const float *hz;           /* heights, for the nodata mask */
+	/* Per core cell, whether it is nodata (NULL: the raster has none). */
+	unsigned char *nodata;
 };
+
+/* Where region row Y's first core cell is in the full-resolution
+ * fields. */
+static size_t fine_off(const struct shading *sh, int y)
+{
+	return (size_t)(y - sh->fy0) * sh->fw + (size_t)(sh->cx - sh->fx0);
+}
 
 /* The sum of the detail terms of region row Y for light L: light L's
  * plane of the core, which finish_row() turns into c in place. */
@@ -551,7 +643,7 @@ static bool finish_row(const struct shading *sh, const struct field *nb, int y)
 	const struct shade_method *m = job->method;
 	int cw = sh->cw, b = job->shade.b;
 	size_t k = (size_t)(y - sh->cy);
-	const float *hz = sh->hz + (size_t)(y + 1) * (sh->w + 2) + sh->cx + 1;
+	const unsigned char *nd = sh->nodata ? sh->nodata + k * cw : NULL;
 	bool ok = true;
 	for (int l = 0; l < sh->pl.lights; l++) {
 		const struct shade_params *sp = light(job, l);
@@ -569,8 +661,8 @@ static bool finish_row(const struct shading *sh, const struct field *nb, int y)
 		else
 			m->finish(nb, 0, cw, sp, o, o);
 		/* Nodata stays nodata in every plane. */
-		for (int x = 0; x < cw; x++)
-			if (isnan(hz[x])) {
+		for (int x = 0; x < cw && nd; x++)
+			if (nd[x]) {
 				o[x] = NAN;
 				for (int j = 0; base && j <= b; j++)
 					base[j * sh->bplane + x] = NAN;
@@ -612,8 +704,7 @@ static int coarse_rows(const struct shading *sh, void *state,
 		for (int y = sh->cy; y < sh->cy + sh->ch; y++) {
 			if (!rows || !reader)
 				continue;
-			size_t off = (size_t)y * sh->w + sh->cx;
-			struct field ni = field_at(prev, off);
+			struct field ni = field_at(prev, fine_off(sh, y));
 			const struct field *a = &ni;
 			double smooth = 0, t0 = timing_now(), t1;
 			for (int i = f; i <= b; i++) {
@@ -654,7 +745,6 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	const struct smooth_method *sm = job->smooth;
 	const struct grid *g = &r->g;
 	int w = g->w, h = g->h, b = job->shade.b, rc = -1;
-	size_t n = (size_t)w * (size_t)h;
 	struct field base = { 0 }, fa = { 0 }, fb = { 0 };
 	void *state = NULL;
 	double sigma[XS_MAX_SCALES + 1], done = 1.0;
@@ -663,11 +753,34 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		sigma[i] = plan_sigma(i, job->sigma1);
 	struct shading sh = { .job = job, .pl = planes_of(job), .cx = cx,
 	                      .cy = cy, .cw = cw, .ch = ch, .w = w, .band = band,
-	                      .bstride = bstride, .bplane = bplane, .hz = r->hz };
+	                      .bstride = bstride, .bplane = bplane };
 	struct planes pl = sh.pl;
 
 	bool reuse = render_reuses_base(job);
 	int first = render_first_coarse(job);
+	if (!(state = sm->start(g, sigma, b)))
+		goto cleanup;
+	/* With coarse scales and a smoothing that makes its first level from
+	 * rows (rows_fine), the finest field is made in one pass with that
+	 * level, and the full-resolution fields are held only where those
+	 * scales read them: F, the core and their reach around it.  Else
+	 * they cover the region. */
+	bool rows_fine = reuse && first <= b && sm->prepare_rows && sm->fine_reach;
+	struct rect f = { 0, 0, w, h };
+	if (rows_fine) {
+		int e = sm->fine_reach(state);
+		f = (struct rect){ cx - e > 0 ? cx - e : 0, cy - e > 0 ? cy - e : 0,
+		                   cx + cw + e < w ? cx + cw + e : w,
+		                   cy + ch + e < h ? cy + ch + e : h };
+	}
+	sh.fx0 = f.x0;
+	sh.fy0 = f.y0;
+	sh.fw = f.x1 - f.x0;
+	struct grid gf = { f.x1 - f.x0, f.y1 - f.y0, g->x0 + f.x0, g->y0 + f.y0,
+	                   g->raster_w, g->raster_h, g->gr };
+	struct rect core_f = { cx - f.x0, cy - f.y0, cx - f.x0 + cw,
+	                       cy - f.y0 + ch };
+	size_t n = (size_t)gf.w * (size_t)gf.h;
 	if (field_alloc(&base, n, r->holes) < 0 ||
 	    (first > 1 && field_alloc(&fa, n, r->holes) < 0) ||
 	    (first > 1 && !reuse && field_alloc(&fb, n, r->holes) < 0) ||
@@ -675,13 +788,44 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	     !(sh.term = mem_alloc(sizeof(float) * (size_t)cw * ch))) ||
 	    (job->attention &&
 	     (!(sh.dist = mem_alloc(sizeof(float) * (size_t)cw * ch)) ||
-	      !(sh.norm = mem_calloc(sizeof(float) * (size_t)cw * ch)))) ||
-	    !(state = sm->start(g, sigma, b)))
+	      !(sh.norm = mem_calloc(sizeof(float) * (size_t)cw * ch)))))
 		goto cleanup;
-	if (base_field(r, &base) < 0)
+	if (!rows_fine && base_field(r, &base) < 0)
 		goto cleanup;
+	/* What the rest needs of the heights: the core's own (a plane) and
+	 * which of its cells are nodata; then the buffer takes the next
+	 * region's. */
+	if (pl.z >= 0)
+		copy_heights(r, cx, cy, cw, ch, band + pl.z * bplane, bstride);
+	if (r->holes) {
+		if (!(sh.nodata = mem_alloc((size_t)cw * ch)))
+			goto cleanup;
+		size_t hs = (size_t)w + 2;
+		for (int y = 0; y < ch; y++)
+			for (int x = 0; x < cw; x++)
+				sh.nodata[(size_t)y * cw + x] =
+				    isnan(r->hz[(size_t)(cy + y + 1) * hs + cx + x + 1]);
+	}
 	double t0 = timing_now();
-	if ((reuse && sm->prepare(state, &base) < 0) || report(pr, done) < 0)
+	if (rows_fine) {
+		struct base_rows br = { .r = r, .base = &base, .f = f };
+		struct field_rows fr = { base_rows_open, base_rows_row,
+		                         base_rows_close, &br, r->holes ? 3 : 2 };
+		pthread_mutex_init(&br.lock, NULL);
+		int c = sm->prepare_rows(state, &fr, &gf);
+		pthread_mutex_destroy(&br.lock);
+		if (c < 0)
+			goto cleanup;
+		r->steepest = fmax(r->steepest, br.steepest);
+		/* the rows' slopes are the gradient, the rest smoothing */
+		timing_add_seconds(TIMING_GRADIENT, br.gradient);
+		timing_add_team(TIMING_SMOOTH, t0);
+		timing_add_seconds(TIMING_SMOOTH, -br.gradient);
+	}
+	heights_done(r);
+	t0 = timing_now();
+	if ((!rows_fine && reuse && sm->prepare(state, &base) < 0) ||
+	    report(pr, done) < 0)
 		goto cleanup;
 	timing_add_team(TIMING_SMOOTH, t0);
 	/* The sums start at 0, and so do the layers: a band that is not
@@ -722,7 +866,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		double sp = i == 1 || !have_prev ? 0.0 : sigma[i - 1];
 		t0 = timing_now();
 		if (sm->scale(state, &base, have_prev ? prev : &base, sp, sigma[i],
-		              &core, cur) < 0)
+		              &core_f, cur) < 0)
 			goto cleanup;
 		timing_add_team(TIMING_SMOOTH, t0);
 		t0 = timing_now();
@@ -733,11 +877,11 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			const struct shade_params *sp = light(job, l);
 #pragma omp parallel for schedule(dynamic, 32)
 			for (int y = cy; y < cy + ch; y++) {
-				size_t off = (size_t)y * w + cx;
+				size_t off = fine_off(&sh, y);
 				float *dest = band_dest(&sh, l, i - 1, y);
 				struct field a = field_at(prev, off), c = field_at(cur, off);
-				if (lit && !band_lit(job, g, prev, cur, i - 1, sigma, cx, y,
-				                     cw, off, sp, dest)) {
+				if (lit && !band_lit(job, &gf, prev, cur, i - 1, sigma,
+				                     cx - f.x0, y - f.y0, cw, off, sp, dest)) {
 #pragma omp atomic write
 					lit_failed = 1;
 					continue;
@@ -760,8 +904,6 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		if (report(pr, done += sm->cost(sigma[i])) < 0)
 			goto cleanup;
 	}
-	if (pl.z >= 0)
-		copy_heights(r, cx, cy, cw, ch, band + pl.z * bplane, bstride);
 	if (first <= b) {
 		/* The coarse scales, kept, then shaded row by row with the
 		 * finish. */
@@ -780,7 +922,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		t0 = timing_now();
 #pragma omp parallel for schedule(dynamic, 32)
 		for (int y = cy; y < cy + ch; y++) {
-			struct field nb = field_at(prev, (size_t)y * w + cx);
+			struct field nb = field_at(prev, fine_off(&sh, y));
 			if (!finish_row(&sh, &nb, y)) {
 #pragma omp atomic write
 				lit_failed = 1;
@@ -802,6 +944,7 @@ cleanup:
 	mem_release(sh.term);
 	mem_release(sh.dist);
 	mem_release(sh.norm);
+	mem_release(sh.nodata);
 	return rc;
 }
 
@@ -872,7 +1015,7 @@ void render_plan(const struct render_job *job, struct tiles *t)
 struct prefetch {
 	struct region r;       /* the next region: its grid, its own heights */
 	pthread_t thread;
-	bool running;
+	bool running, joined;      /* a read started; it finished, unclaimed */
 	int rc;
 };
 
@@ -891,14 +1034,34 @@ static void prefetch_start(struct prefetch *p, int x0, int y0)
 	p->running = pthread_create(&p->thread, NULL, prefetch_main, p) == 0;
 }
 
+static void heights_done(struct region *r)
+{
+	if (r->next) {
+		r->next->r.hz = r->hz;
+		prefetch_start(r->next, r->next_x0, r->next_y0);
+	}
+}
+
+/* Let P's read finish (if one runs): before anything else uses GDAL,
+ * since a read that fills the block cache may write out another
+ * dataset's blocks (the output's) on its thread. */
+static void prefetch_join(struct prefetch *p)
+{
+	if (!p->running)
+		return;
+	pthread_join(p->thread, NULL);
+	p->running = false;
+	p->joined = true;
+}
+
 /* Wait for P; whether it read the region at (X0, Y0) (else, or on a read
  * error, which has its message on that thread, the caller reads). */
 static bool prefetch_wait(struct prefetch *p, int x0, int y0)
 {
-	if (!p->running)
+	prefetch_join(p);
+	if (!p->joined)
 		return false;
-	pthread_join(p->thread, NULL);
-	p->running = false;
+	p->joined = false;
 	return p->rc == 0 && p->r.g.x0 == x0 && p->r.g.y0 == y0;
 }
 
@@ -923,8 +1086,13 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	size_t bw = j.block_sink ? (size_t)t.tw : (size_t)ww;
 	size_t bplane = bw * (size_t)t.th;
 	float *band = mem_alloc(sizeof(float) * bplane * planes_of(&j).n);
-	if (!band || region_open(&r, &j, &t, j.holes) < 0 ||
-	    (t.nx * t.ny > 1 && region_open(&pf.r, &j, &t, j.holes) < 0))
+	/* The next tile's heights are read while this one renders: into a
+	 * buffer of their own for single-scale methods, which read the
+	 * heights to the end; into the same buffer for multiscale ones, once
+	 * their finest field is made (heights_done()). */
+	bool share = j.method->multiscale, ahead = t.nx * t.ny > 1;
+	if (!band || region_open(&r, &j, &t, j.holes, true) < 0 ||
+	    (ahead && region_open(&pf.r, &j, &t, j.holes, !share) < 0))
 		goto cleanup;
 	struct progress pr = { progress, progress_data, 0, (double)t.nx * t.ny,
 	                       1.0, 0 };
@@ -942,18 +1110,28 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 			r.g.x0 = tiles_region_start(cx0, t.rw, t.halo, j.w);
 			r.g.y0 = tiles_region_start(cy0, t.rh, t.halo, j.h);
 			if (prefetch_wait(&pf, r.g.x0, r.g.y0)) {
-				float *hz = r.hz;
-				r.hz = pf.r.hz;
-				pf.r.hz = hz;
+				if (!share) {
+					float *hz = r.hz;
+					r.hz = pf.r.hz;
+					pf.r.hz = hz;
+				}
 			} else if (region_read(&r) < 0) {
 				goto cleanup;
 			}
 			/* The next tile's heights, while this one renders. */
 			int next = tx + 1 < t.nx ? 0 : 1, nx0 = next ? wx : cx0 + t.tw;
-			if (pf.r.hz && (tx + 1 < t.nx || ty + 1 < t.ny))
-				prefetch_start(&pf, tiles_region_start(nx0, t.rw, t.halo, j.w),
-				               tiles_region_start(cy0 + next * t.th, t.rh,
-				                                  t.halo, j.h));
+			int rx0 = tiles_region_start(nx0, t.rw, t.halo, j.w),
+			    ry0 = tiles_region_start(cy0 + next * t.th, t.rh, t.halo, j.h);
+			r.next = NULL;
+			if (ahead && (tx + 1 < t.nx || ty + 1 < t.ny)) {
+				if (share) {
+					r.next = &pf;
+					r.next_x0 = rx0;
+					r.next_y0 = ry0;
+				} else {
+					prefetch_start(&pf, rx0, ry0);
+				}
+			}
 			float *dst = j.block_sink ? band : band + (cx0 - wx);
 			int c = j.method->multiscale
 			      ? region_multiscale(&r, cx0 - r.g.x0, cy0 - r.g.y0, cw, ch,
@@ -968,6 +1146,7 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 					*job->steepest = r.steepest;
 				goto cleanup;
 			}
+			prefetch_join(&pf);
 			double t0 = timing_now();
 			if (j.block_sink && j.block_sink(data, cx0 - wx, cy0 - wy, cw, ch,
 			                                 band, bw, bplane) < 0)
@@ -988,9 +1167,9 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 		*job->steepest = r.steepest;
 cleanup:
 	prefetch_wait(&pf, 0, 0);
-	region_close(&r);
-	if (pf.r.hz)
+	if (pf.r.hz && pf.r.hz != r.hz)
 		region_close(&pf.r);
+	region_close(&r);
 	mem_release(band);
 	mem_drain();
 	return rc;

@@ -60,6 +60,19 @@ struct rect {
  * clamped into the region. */
 int grid_index(int i, int x0, int n, int nr);
 
+/* The finest field's rows, made on demand (smooth_method.prepare_rows):
+ * OPEN gives one thread's maker (NULL when out of memory); ROW fills
+ * region row Y of the field, every region column, into P, Q and (with
+ * the weight channel, NCH 3) W; of the calls for one row exactly one has
+ * OWNER set; CLOSE frees the maker. */
+struct field_rows {
+	void *(*open)(void *data);
+	void (*row)(void *maker, int y, bool owner, float *p, float *q, float *w);
+	void (*close)(void *maker);
+	void *data;
+	int nch;
+};
+
 struct smooth_method {
 	const char *name;
 	const char *summary;
@@ -83,6 +96,16 @@ struct smooth_method {
 	 * two full-resolution fields instead of three. */
 	bool (*frees_base)(const double *sigma, int b, const struct ground *gr);
 	int (*prepare)(void *state, const struct field *base);
+	/* Optional, together, where FREES_BASE holds: PREPARE from the rows
+	 * ROWS makes, without the whole finest field.  FINE_REACH: how far
+	 * (pixels) around the cells the renderer keeps the full-resolution
+	 * scales read the finest field.  After PREPARE_ROWS the fields SCALE
+	 * is given and makes (BASE, PREV, OUT) and its NEED lie on the grid
+	 * FINE, a part of the region that holds that reach around what is
+	 * kept, instead of on the region's. */
+	int (*fine_reach)(const void *state);
+	int (*prepare_rows)(void *state, const struct field_rows *rows,
+	                    const struct grid *fine);
 	/* Optional, together: coarse scales, held at a coarser level and
 	 * brought to full resolution a row at a time, so that the renderer
 	 * shades them without full-resolution fields.  COARSE: whether scale

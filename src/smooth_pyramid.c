@@ -157,6 +157,9 @@ struct axis {
 
 struct pyramid {
 	struct grid g;
+	/* The full-resolution scales' grid: G, or after prepare_rows a part
+	 * of it (smooth.h). */
+	struct grid fine;
 	struct ground gr;    /* the raster's ground (G's, or square) */
 	int lmax, level, nch;
 	struct axis ax, ay;
@@ -262,6 +265,7 @@ static void *pyramid_start(const struct grid *g, const double *sigma, int b)
 		return NULL;
 	}
 	s->g = *g;
+	s->fine = *g;
 	if (g->gr)
 		s->gr = *g->gr;
 	else
@@ -338,15 +342,11 @@ static void reduce_row_x(const float *r, const int *ix, int outw, int ka,
  * pass reads while it is in cache, and no plane-sized scratch is held. */
 #define REDUCE_STRIP 32
 
-/* REDUCE one channel along both axes.  IX/IY give, for each output sample,
- * the 5 input indices.  An input row read by two strips is made twice,
- * the same floats both times. */
-static int reduce_plane(const float *in, int inw, float *out, int outw,
-                        int outh, const int *ix, const int *iy)
+/* The longest run of output samples whose taps are consecutive input
+ * samples, two apart from sample to sample: [*KA, *KB). */
+static void reduce_span(const int *ix, int outw, int *ka, int *kb)
 {
-	/* The longest run of output samples whose taps are consecutive input
-	 * samples, two apart from sample to sample: [ka, kb). */
-	int ka = 0, kb = 0;
+	*ka = *kb = 0;
 	for (int k = 0; k < outw;) {
 		int e = k;
 		while (e < outw && ix[5 * e + 1] == ix[5 * e] + 1 &&
@@ -355,12 +355,54 @@ static int reduce_plane(const float *in, int inw, float *out, int outw,
 		       ix[5 * e + 4] == ix[5 * e] + 4 &&
 		       (e == k || ix[5 * e] == ix[5 * (e - 1)] + 2))
 			e++;
-		if (e - k > kb - ka) {
-			ka = k;
-			kb = e;
+		if (e - k > *kb - *ka) {
+			*ka = k;
+			*kb = e;
 		}
 		k = e > k ? e : k + 1;
 	}
+}
+
+/* The input rows output rows [K0, K1) read: *LO .. *HI (a contiguous
+ * span but at the reflected or clamped ends, where it is short). */
+static void strip_rows(const int *iy, int k0, int k1, int *lo, int *hi)
+{
+	*lo = *hi = iy[5 * k0];
+	for (int k = k0; k < k1; k++)
+		for (int t = 0; t < 5; t++) {
+			int j = iy[5 * k + t];
+			*lo = j < *lo ? j : *lo;
+			*hi = j > *hi ? j : *hi;
+		}
+}
+
+/* The y pass of output rows [K0, K1) from BUF, the x pass of input rows
+ * LO .. (OUTW samples each). */
+static void reduce_strip_y(const float *buf, int lo, const int *iy, int k0,
+                           int k1, int outw, float *out)
+{
+	for (int k = k0; k < k1; k++) {
+		const int *i = iy + 5 * k;
+		const float *r0 = buf + (size_t)(i[0] - lo) * outw,
+		            *r1 = buf + (size_t)(i[1] - lo) * outw,
+		            *r2 = buf + (size_t)(i[2] - lo) * outw,
+		            *r3 = buf + (size_t)(i[3] - lo) * outw,
+		            *r4 = buf + (size_t)(i[4] - lo) * outw;
+		float *o = out + (size_t)k * outw;
+		for (int x = 0; x < outw; x++)
+			o[x] = binom[0] * r0[x] + binom[1] * r1[x] + binom[2] * r2[x] +
+			       binom[3] * r3[x] + binom[4] * r4[x];
+	}
+}
+
+/* REDUCE one channel along both axes.  IX/IY give, for each output sample,
+ * the 5 input indices.  An input row read by two strips is made twice,
+ * the same floats both times. */
+static int reduce_plane(const float *in, int inw, float *out, int outw,
+                        int outh, const int *ix, const int *iy)
+{
+	int ka, kb;
+	reduce_span(ix, outw, &ka, &kb);
 	int nstrips = (outh + REDUCE_STRIP - 1) / REDUCE_STRIP, failed = 0;
 #pragma omp parallel
 	{
@@ -370,15 +412,8 @@ static int reduce_plane(const float *in, int inw, float *out, int outw,
 		for (int st = 0; st < nstrips; st++) {
 			int k0 = st * REDUCE_STRIP;
 			int k1 = k0 + REDUCE_STRIP < outh ? k0 + REDUCE_STRIP : outh;
-			/* The input rows the strip reads: lo .. hi (a contiguous span
-			 * but at the reflected or clamped ends, where it is short). */
-			int lo = iy[5 * k0], hi = lo;
-			for (int k = k0; k < k1; k++)
-				for (int t = 0; t < 5; t++) {
-					int j = iy[5 * k + t];
-					lo = j < lo ? j : lo;
-					hi = j > hi ? j : hi;
-				}
+			int lo, hi;
+			strip_rows(iy, k0, k1, &lo, &hi);
 			size_t rows = (size_t)(hi - lo + 1);
 			if (rows > cap) {
 				float *nb = realloc(buf, sizeof(float) * rows * (size_t)outw);
@@ -393,19 +428,7 @@ static int reduce_plane(const float *in, int inw, float *out, int outw,
 			for (int y = lo; y <= hi; y++)
 				reduce_row_x(in + (size_t)y * inw, ix, outw, ka, kb,
 				             buf + (size_t)(y - lo) * outw);
-			for (int k = k0; k < k1; k++) {
-				const int *i = iy + 5 * k;
-				const float *r0 = buf + (size_t)(i[0] - lo) * outw,
-				            *r1 = buf + (size_t)(i[1] - lo) * outw,
-				            *r2 = buf + (size_t)(i[2] - lo) * outw,
-				            *r3 = buf + (size_t)(i[3] - lo) * outw,
-				            *r4 = buf + (size_t)(i[4] - lo) * outw;
-				float *o = out + (size_t)k * outw;
-				for (int x = 0; x < outw; x++)
-					o[x] = binom[0] * r0[x] + binom[1] * r1[x] +
-					       binom[2] * r2[x] + binom[3] * r3[x] +
-					       binom[4] * r4[x];
-			}
+			reduce_strip_y(buf, lo, iy, k0, k1, outw, out);
 		}
 		free(buf);
 	}
@@ -658,14 +681,15 @@ static int pyramid_scale(void *state, const struct field *base,
                          struct field *out)
 {
 	struct pyramid *s = state;
-	struct rect all = { 0, 0, s->g.w, s->g.h }, n = need ? *need : all;
+	const struct grid *fg = &s->fine;
+	struct rect all = { 0, 0, fg->w, fg->h }, n = need ? *need : all;
 	for (int i = 1; i <= s->b; i++)
 		if (s->sigma[i] == sigma) {
 			int e = s->reach[i];
 			n.x0 = n.x0 - e > 0 ? n.x0 - e : 0;
 			n.y0 = n.y0 - e > 0 ? n.y0 - e : 0;
-			n.x1 = n.x1 + e < s->g.w ? n.x1 + e : s->g.w;
-			n.y1 = n.y1 + e < s->g.h ? n.y1 + e : s->g.h;
+			n.x1 = n.x1 + e < fg->w ? n.x1 + e : fg->w;
+			n.y1 = n.y1 + e < fg->h ? n.y1 + e : fg->h;
 		}
 	int L;
 	double res;
@@ -676,7 +700,11 @@ static int pyramid_scale(void *state, const struct field *base,
 		const struct field *from = chain ? prev : base;
 		double inc = chain ? increment(sigma_prev, sigma) : sigma;
 		s->full_sigma = sigma;
-		return smooth_exact_field(from, inc, &s->g, &n, out);
+		return smooth_exact_field(from, inc, fg, &n, out);
+	}
+	if (fg->w != s->g.w || fg->h != s->g.h) {
+		error_set("internal: a pyramid scale on a part of the region");
+		return -1;
 	}
 	/* Scratch for a scale brought back whole: its rows upsampled along
 	 * x. */
@@ -860,6 +888,125 @@ static int pyramid_prepare(void *state, const struct field *base)
 	return s->lmax > 0 && s->level == 0 ? pyramid_descend(s, base) : 0;
 }
 
+/* How far around the kept cells the full-resolution scales read BASE:
+ * scale 1's kernel from it, and the later increments' (reach[1]). */
+static int pyramid_fine_reach(const void *state)
+{
+	const struct pyramid *s = state;
+	int L;
+	double r;
+	if (s->b < 1 || use_pyramid(s->sigma[1], &s->gr, &L, &r))
+		return 0;
+	double w = ground_square(&s->gr) ? s->sigma[1] : s->sigma[1] * s->gr.fmax;
+	return s->reach[1] + smooth_exact_halo(w);
+}
+
+/* Level 1 from the rows ROWS makes: pyramid_descend's REDUCE from the
+ * finest field, all its channels a strip at a time, each row made for
+ * the strips that read it.  Region row Y is owned by the strip of output
+ * row (Y - O) / 2, O being where level row 0 sits: its centre tap. */
+static int pyramid_prepare_rows(void *state, const struct field_rows *rows,
+                                const struct grid *fine)
+{
+	struct pyramid *s = state;
+	s->fine = *fine;
+	s->nch = rows->nch;
+	int w = s->g.w, h = s->g.h, nch = rows->nch, failed = 0;
+	if (s->lmax == 0 || s->level != 0) {
+		/* no pyramid: each row made once, for the fine field */
+#pragma omp parallel
+		{
+			void *m = rows->open(rows->data);
+			float *t = m ? malloc(sizeof(float) * 3 * (size_t)w) : NULL;
+			if (!t) {
+#pragma omp atomic write
+				failed = 1;
+			}
+#pragma omp for schedule(dynamic, 32) nowait
+			for (int y = 0; y < h; y++)
+				if (t)
+					rows->row(m, y, true, t, t + w, nch > 2 ? t + 2 * w : NULL);
+			free(t);
+			if (m)
+				rows->close(m);
+		}
+		if (failed)
+			error_set("out of memory");
+		return failed ? -1 : 0;
+	}
+	int nx = s->ax.len[1], ny = s->ay.len[1];
+	reduce_index(&s->ax, 0, s->ix);
+	reduce_index(&s->ay, 0, s->iy);
+	float *out[3] = { NULL, NULL, NULL };
+	for (int c = 0; c < nch; c++)
+		if (!(out[c] = mem_alloc(sizeof(float) * (size_t)nx * (size_t)ny))) {
+			for (int k = 0; k < c; k++)
+				mem_release(out[k]);
+			return -1;
+		}
+	int ka, kb;
+	reduce_span(s->ix, nx, &ka, &kb);
+	long o = s->ay.origin - s->ay.x0;
+	int nstrips = (ny + REDUCE_STRIP - 1) / REDUCE_STRIP;
+#pragma omp parallel
+	{
+		void *m = rows->open(rows->data);
+		float *row = m ? malloc(sizeof(float) * 3 * (size_t)w) : NULL;
+		float *buf = NULL;
+		size_t cap = 0;            /* rows of each channel BUF holds */
+		if (!row) {
+#pragma omp atomic write
+			failed = 1;
+		}
+#pragma omp for schedule(dynamic, 1) nowait
+		for (int st = 0; st < nstrips; st++) {
+			if (!row)
+				continue;
+			int k0 = st * REDUCE_STRIP;
+			int k1 = k0 + REDUCE_STRIP < ny ? k0 + REDUCE_STRIP : ny;
+			int lo, hi;
+			strip_rows(s->iy, k0, k1, &lo, &hi);
+			size_t nr = (size_t)(hi - lo + 1), plane = nr * (size_t)nx;
+			if (nr > cap) {
+				float *nb = realloc(buf, sizeof(float) * plane * nch);
+				if (!nb) {
+#pragma omp atomic write
+					failed = 1;
+					continue;
+				}
+				buf = nb;
+				cap = nr;
+			}
+			float *ch[3] = { row, row + w, nch > 2 ? row + 2 * w : NULL };
+			for (int y = lo; y <= hi; y++) {
+				long k = floor_div(y - o, 2);
+				rows->row(m, y, k >= k0 && k < k1, ch[0], ch[1], ch[2]);
+				for (int c = 0; c < nch; c++)
+					reduce_row_x(ch[c], s->ix, nx, ka, kb,
+					             buf + c * plane + (size_t)(y - lo) * nx);
+			}
+			for (int c = 0; c < nch; c++)
+				reduce_strip_y(buf + c * plane, lo, s->iy, k0, k1, nx, out[c]);
+		}
+		free(buf);
+		free(row);
+		if (m)
+			rows->close(m);
+	}
+	if (failed) {
+		for (int c = 0; c < nch; c++)
+			mem_release(out[c]);
+		error_set("out of memory");
+		return -1;
+	}
+	for (int c = 0; c < nch; c++) {
+		mem_release(s->cur[c]);
+		s->cur[c] = out[c];
+	}
+	s->level = 1;
+	return 0;
+}
+
 static double pyramid_cost(double sigma)
 {
 	double r;
@@ -916,6 +1063,8 @@ const struct smooth_method smooth_pyramid = {
 	.stop = pyramid_stop,
 	.frees_base = pyramid_frees_base,
 	.prepare = pyramid_prepare,
+	.fine_reach = pyramid_fine_reach,
+	.prepare_rows = pyramid_prepare_rows,
 	.cost = pyramid_cost,
 	.describe = pyramid_describe,
 	.halo = pyramid_halo,
