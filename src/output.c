@@ -445,6 +445,20 @@ static void encode(const struct output *o, const struct output_band *b,
 			((float *)dst)[x] = encode_float(b, c[x], nodata);
 		return;
 	}
+	/* The shading itself, the bulk of every render: a loop of its own,
+	 * which vectorises (the same values as the general one below). */
+	if (b->kind == OUTPUT_SHADE && t == GDT_Byte) {
+		unsigned char *d = dst;
+		for (int x = 0; x < n; x++)
+			d[x] = output_byte(c[x]);
+		return;
+	}
+	if (b->kind == OUTPUT_SHADE && t == GDT_UInt16) {
+		unsigned short *d = dst;
+		for (int x = 0; x < n; x++)
+			d[x] = output_uint16(c[x]);
+		return;
+	}
 	double full = t == GDT_Byte ? 255.0 : 65535.0;
 	for (int x = 0; x < n; x++) {
 		double v;
