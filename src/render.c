@@ -963,8 +963,14 @@ static double bytes_per_px(const struct render_job *job)
 	 * attention, and the pyramid's scratch: level 1 over the region and
 	 * its margin, the coarser levels and the kept coarse scales, about
 	 * 5.5 planes in all (measured, peak RSS less that of -m lambert, on
-	 * 4096 x 1796 regions, when REDUCE still had a buffer of half a plane;
-	 * kept, so that the tiles are those whose speed was measured). */
+	 * 4096 x 1796 regions, when REDUCE still had a buffer of half a plane).
+	 * A bound now: with coarse scales (render_first_coarse) the fields
+	 * cover only the core and its fine reach, the pyramid's domain stops
+	 * at the region's inner ends and the heights have one buffer, which
+	 * measured 30-40 bytes a region pixel at b = 9 and 13 (8192^2, default
+	 * limit); kept, so that the tiles are those whose speed was measured
+	 * (larger ones were no faster, smaller ones no slower at b = 9, 7 %
+	 * slower at b = 13). */
 	double ch = job->holes ? 3 : 2, fields = render_reuses_base(job) ? 2 : 3;
 	double term = planes_of(job).layers >= 0 || job->attention ? 1 : 0;
 	return common + 4.0 * (fields * ch + term + 5.5);
