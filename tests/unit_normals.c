@@ -424,6 +424,55 @@ static void case_zt(void)
 	CASE_END("ZT differences in single precision, as gdaldem's on floats");
 }
 
+/* normals_field_row against the field written out cell by cell: p =
+ * -zx, q = -zy as floats bounded at 1e15, 0 and weight 0 at nodata, and
+ * the steepest |zx| or |zy| of the cells with data (0 when not counted),
+ * on rows of every length up to 70 (the vector loops' tails). */
+static void case_field_row(void)
+{
+	CASE_BEGIN();
+	unsigned seed = 12345;
+	for (int w = 1; w <= 70; w++) {
+		double zx[70], zy[70];
+		float p[70], q[70], wt[70], p1[70], q1[70];
+		double want = 0;
+		for (int x = 0; x < w; x++) {
+			seed = seed * 1103515245u + 12345u;
+			int kind = (int)(seed >> 16) % 7;
+			double a = ((int)(seed >> 8 & 0xffff) - 32768) / 97.0;
+			double b = ((int)(seed & 0xffff) - 32768) / 131.0;
+			if (kind == 0)
+				a = b = NAN;               /* nodata */
+			else if (kind == 1)
+				a *= 1e14, b = -2e15;      /* past the bound */
+			else if (kind == 2)
+				a = -0.0, b = 0.0;
+			zx[x] = a;
+			zy[x] = b;
+			if (!isnan(a) && fmax(fabs(a), fabs(b)) > want)
+				want = fmax(fabs(a), fabs(b));
+		}
+		double got = normals_field_row(zx, zy, w, true, p, q, wt);
+		double none = normals_field_row(zx, zy, w, false, p1, q1, NULL);
+		CHECK_NEAR(got, want, 0);
+		CHECK_NEAR(none, 0, 0);
+		for (int x = 0; x < w; x++) {
+			bool ok = !isnan(zx[x]);
+			double ca = -zx[x] > 1e15 ? 1e15 : -zx[x] < -1e15 ? -1e15 : -zx[x];
+			double cb = -zy[x] > 1e15 ? 1e15 : -zy[x] < -1e15 ? -1e15 : -zy[x];
+			float ep = ok ? (float)ca : 0.0f, eq = ok ? (float)cb : 0.0f;
+			CHECK(memcmp(&p[x], &ep, sizeof ep) == 0 &&
+			      memcmp(&q[x], &eq, sizeof eq) == 0 &&
+			      memcmp(&p1[x], &ep, sizeof ep) == 0 &&
+			      memcmp(&q1[x], &eq, sizeof eq) == 0,
+			      "w %d cell %d: p %g q %g, want %g %g", w, x, p[x], q[x],
+			      ep, eq);
+			CHECK_NEAR(wt[x], ok ? 1.0 : 0.0, 0);
+		}
+	}
+	CASE_END("the finest field's row and its steepest slope, cell by cell");
+}
+
 int main(void)
 {
 	case_zt();
@@ -438,5 +487,6 @@ int main(void)
 	case_nodata();
 	case_single_row_column();
 	case_padding();
+	case_field_row();
 	return unit_exit();
 }
