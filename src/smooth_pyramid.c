@@ -21,11 +21,11 @@
  * past the region held in memory by a margin where the region meets the
  * raster's edge (and stops at the region's other ends); levels 2 and up
  * clamp at that domain's edge, and the margin and the halo are wide
- * enough that nothing from there reaches a pixel the renderer keeps.  The
- * domain starts at a
- * multiple of 2^Lmax in raster coordinates, so every level's samples sit
- * at the same raster positions whatever the region: tiles of a raster
- * give bit for bit the pixels of the whole render.
+ * enough that nothing from there reaches a pixel the renderer keeps.
+ * The domain starts at a multiple of 2^Lmax in raster coordinates, so
+ * every level's samples sit at the same raster positions whatever the
+ * region: tiles of a raster give bit for bit the pixels of the whole
+ * render.
  *
  * Round on the ground (method.md 3b), where a scale is SX(r) = sigma
  * fx(r) pixels wide along x and SY(r) = sigma fy(r) along y: the level L
@@ -190,13 +190,13 @@ static long floor_div(long a, long b)
 	return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
-/* The domain along one axis: the region, and MARGIN past each end of it
- * that is an end of the raster, where the reference's reflection gives
- * true values that the region's pixels near the raster's edge read.  Past
- * an end inside the raster it would hold only values that read the
- * region's clamped edge, which the halo keeps away from every pixel kept
- * (smooth.h), clamped or reflected there instead: so it stops at the
- * region's end, rounded out to whole samples of level LMAX. */
+/* The domain along one axis: the region, rounded out to whole samples of
+ * level LMAX, and MARGIN more past each end of the region that is an end
+ * of the raster: there the reference's reflection gives true values,
+ * which the pixels near the raster's edge read.  Past an end inside the
+ * raster a margin would hold only values made from the region's clamped
+ * edge, which the halo already keeps away from every kept pixel
+ * (smooth.h). */
 static void axis_plan(struct axis *a, int x0, int n, int nr, long margin,
                       int lmax)
 {
