@@ -219,7 +219,7 @@ static void x_pass_row(const float *in, const struct grid *g, int t, int xa,
 int gauss_blur_into(const float *const *ins, float *const *outs, int np,
                     const struct grid *g, const struct rect *need,
                     const struct gauss *kx, const struct gauss *ky,
-                    size_t ostride, int ox, int oy)
+                    size_t ostride, int ox, int oy, struct rows_done *done)
 {
 	int failed = 0, w = g->w, r = ky->r, rx = kx->r;
 	struct rect all = { 0, 0, w, g->h };
@@ -232,7 +232,10 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 #else
 	int nt = 1;
 #endif
-	long run = (long)nh * np / (4L * nt);
+	/* With DONE, a work item makes every plane of its run, so that the
+	 * rows can be handed over. */
+	int items_per_run = done ? 1 : np, planes_per_item = done ? np : 1;
+	long run = (long)nh * items_per_run / (4L * nt);
 	run = run > RUN_MAX ? RUN_MAX : run < RUN_MIN ? RUN_MIN : run;
 	int nruns = (int)((nh + run - 1) / run), ring = 2 * r + 1;
 	/* Each thread's ring and padded row, in one buffer of the pool: made
@@ -263,28 +266,33 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 			failed = 1;
 		}
 #pragma omp for schedule(dynamic, 1) nowait
-		for (int it = 0; it < np * nruns; it++) {
+		for (int it = 0; it < items_per_run * nruns; it++) {
 			if (!buf || !rows)
 				continue;
 			int s = it % nruns;
-			const float *in = ins[it / nruns];
-			float *out = outs[it / nruns];
 			int y0 = ya + s * (int)run;
 			int y1 = y0 + run < ya + nh ? y0 + (int)run : ya + nh;
-			/* input row t is in slot (t - y0 + r) mod ring */
+			for (int pk = 0; pk < planes_per_item; pk++) {
+				int k0 = it / nruns + pk;
+				const float *in = ins[k0];
+				float *out = outs[k0];
+				/* input row t is in slot (t - y0 + r) mod ring */
 #define SLOT(t) (buf + (size_t)(((t) - y0 + r) % ring) * nw)
-			for (int t = y0 - r; t < y0 + r; t++)
-				x_pass_row(in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
-			for (int y = y0; y < y1; y++) {
-				x_pass_row(in, g, y + r, xa, nw, kx, xl, xr, pad,
-				           SLOT(y + r));
-				for (int k = 0; k < ring; k++)
-					rows[k] = SLOT(y - r + k);
-				convolve_rows(rows,
-				              out + (size_t)(y - oy) * ostride + (xa - ox),
-				              nw, ky->k, r);
-			}
+				for (int t = y0 - r; t < y0 + r; t++)
+					x_pass_row(in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
+				for (int y = y0; y < y1; y++) {
+					x_pass_row(in, g, y + r, xa, nw, kx, xl, xr, pad,
+					           SLOT(y + r));
+					for (int k = 0; k < ring; k++)
+						rows[k] = SLOT(y - r + k);
+					convolve_rows(rows,
+					              out + (size_t)(y - oy) * ostride + (xa - ox),
+					              nw, ky->k, r);
+				}
 #undef SLOT
+			}
+			if (done)
+				done->fn(done->data, y0, y1);
 		}
 		if (own)
 			free(buf);
@@ -295,6 +303,8 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 		error_set("out of memory");
 		return -1;
 	}
+	if (done)
+		done->called = true;
 	return 0;
 }
 
@@ -302,7 +312,8 @@ int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
                       const struct grid *g, const struct rect *need,
                       const struct gauss *kx, const struct gauss *ky)
 {
-	return gauss_blur_into(ins, outs, np, g, need, kx, ky, (size_t)g->w, 0, 0);
+	return gauss_blur_into(ins, outs, np, g, need, kx, ky, (size_t)g->w, 0, 0,
+	                       NULL);
 }
 
 int gauss_blur(const float *in, float *out, const struct grid *g,

@@ -42,11 +42,13 @@ int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
                       const struct grid *g, const struct rect *need,
                       const struct gauss *kx, const struct gauss *ky);
 /* The same with output cell (x, y) at OUTS[k][(y - OY) OSTRIDE + x - OX]
- * (NEED's cells only, within those bounds). */
+ * (NEED's cells only, within those bounds); DONE (or NULL) is told of
+ * the rows as every plane of them is made (smooth.h). */
+struct rows_done;
 int gauss_blur_into(const float *const *ins, float *const *outs, int np,
                     const struct grid *g, const struct rect *need,
                     const struct gauss *kx, const struct gauss *ky,
-                    size_t ostride, int ox, int oy);
+                    size_t ostride, int ox, int oy, struct rows_done *done);
 int gauss_blur(const float *in, float *out, const struct grid *g,
                const struct rect *need, const struct gauss *kx,
                const struct gauss *ky);

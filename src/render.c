@@ -736,6 +736,42 @@ static int coarse_rows(const struct shading *sh, void *state,
 	return failed ? -1 : 0;
 }
 
+/* Detail term I - 1 of core rows, from n_{I-1} (PREV) and n_I (CUR),
+ * for every light: as a scale's rows are made (rows_done), so that they
+ * are shaded while in cache. */
+struct fine_band {
+	const struct shading *sh;
+	const struct field *prev, *cur;
+	int i;
+	double seconds;            /* thread-seconds spent here */
+};
+
+static void fine_band_rows(void *data, int y0, int y1)
+{
+	struct fine_band *fb = data;
+	const struct shading *sh = fb->sh;
+	const struct render_job *job = sh->job;
+	double t0 = timing_now();
+	/* rows of the fine grid to region rows, within the core */
+	int a = y0 + sh->fy0, b = y1 + sh->fy0;
+	a = a > sh->cy ? a : sh->cy;
+	b = b < sh->cy + sh->ch ? b : sh->cy + sh->ch;
+	for (int y = a; y < b; y++) {
+		size_t off = fine_off(sh, y);
+		struct field p = field_at(fb->prev, off), c = field_at(fb->cur, off);
+		for (int l = 0; l < sh->pl.lights; l++) {
+			job->method->detail(&p, &c, fb->i - 1, 0, sh->cw, light(job, l),
+			                    band_dest(sh, l, fb->i - 1, y));
+			band_add(sh, l, fb->i - 1, y);
+		}
+	}
+	if (timing_on) {
+		double dt = timing_now() - t0;
+#pragma omp atomic update
+		fb->seconds += dt;
+	}
+}
+
 static int region_multiscale(struct region *r, int cx, int cy, int cw,
                              int ch, float *band, size_t bstride,
                              size_t bplane, struct progress *pr)
@@ -864,16 +900,23 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		/* From PREV when it is n_{i-1}; else from BASE, with no blur
 		 * behind it (as for the first scale). */
 		double sp = i == 1 || !have_prev ? 0.0 : sigma[i - 1];
+		/* Shading is needed only where the tile keeps its pixels: as
+		 * the scale's rows are made where the smoothing says when, and
+		 * the terms with eq. 9's lights (which read the rows around)
+		 * once it is whole. */
+		bool lit = job->principal > 0 && m->detail_lit;
+		bool shade = have_prev && band_shaded(&sh, i - 1);
+		struct fine_band fband = { &sh, prev, cur, i, 0 };
+		struct rows_done rd = { fine_band_rows, &fband, false };
 		t0 = timing_now();
 		if (sm->scale(state, &base, have_prev ? prev : &base, sp, sigma[i],
-		              &core_f, cur) < 0)
+		              &core_f, cur, shade && !lit ? &rd : NULL) < 0)
 			goto cleanup;
 		timing_add_team(TIMING_SMOOTH, t0);
+		timing_add_seconds(TIMING_SMOOTH, -fband.seconds);
+		timing_add_seconds(TIMING_SHADE, fband.seconds);
 		t0 = timing_now();
-		/* Shading is needed only where the tile keeps its pixels. */
-		bool lit = job->principal > 0 && m->detail_lit;
-		for (int l = 0; l < pl.lights && have_prev && band_shaded(&sh, i - 1);
-		     l++) {
+		for (int l = 0; l < pl.lights && shade && !rd.called; l++) {
 			const struct shade_params *sp = light(job, l);
 #pragma omp parallel for schedule(dynamic, 32)
 			for (int y = cy; y < cy + ch; y++) {

@@ -60,6 +60,17 @@ struct rect {
  * clamped into the region. */
 int grid_index(int i, int x0, int n, int nr);
 
+/* Rows of a scale being made, as they are done (smooth_method.scale):
+ * FN(DATA, Y0, Y1) once rows [Y0, Y1) of every channel of OUT are
+ * final, from the thread that made them, each row once; CALLED is set
+ * when a method did so (else the caller takes the rows when SCALE
+ * returns). */
+struct rows_done {
+	void (*fn)(void *data, int y0, int y1);
+	void *data;
+	bool called;
+};
+
 /* The finest field's rows, made on demand (smooth_method.prepare_rows):
  * OPEN gives one thread's maker (NULL when out of memory); ROW fills
  * region row Y of the field, every region column, into P, Q and (with
@@ -83,10 +94,13 @@ struct smooth_method {
 	 * within NEED (the cells the renderer keeps; a method may fill more,
 	 * and must fill more where it starts a later scale from OUT).  PREV
 	 * is BASE already blurred by SIGMA_PREV (or BASE itself with
-	 * SIGMA_PREV = 0), which an incremental method may start from. */
+	 * SIGMA_PREV = 0), which an incremental method may start from.  DONE
+	 * (or NULL): told of OUT's rows as they are finished, when the method
+	 * can. */
 	int (*scale)(void *state, const struct field *base,
 	             const struct field *prev, double sigma_prev, double sigma,
-	             const struct rect *need, struct field *out);
+	             const struct rect *need, struct field *out,
+	             struct rows_done *done);
 	void (*stop)(void *state);
 	/* Optional, together.  FREES_BASE: whether, once PREPARE has run on
 	 * BASE (before scale 1), scales 2..B read only PREV and the method's
@@ -145,7 +159,7 @@ const struct smooth_method *smooth_find(const char *name);
  * methods use it for the scales where it is the cheaper way. */
 int smooth_exact_field(const struct field *base, double sigma,
                        const struct grid *g, const struct rect *need,
-                       struct field *out);
+                       struct field *out, struct rows_done *done);
 int smooth_exact_halo(double sigma);
 /* The widths along x and y of scale SIGMA at region rows N->y0 .. y1 - 1
  * of G, into SX[y], SY[y] (indexed by region row). */

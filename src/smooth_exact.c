@@ -43,7 +43,7 @@ static int exact_rows(const struct field *base, double sigma,
 
 int smooth_exact_field(const struct field *base, double sigma,
                        const struct grid *g, const struct rect *need,
-                       struct field *out)
+                       struct field *out, struct rows_done *done)
 {
 	if (!ground_square(g->gr) && !g->gr->uniform)
 		return exact_rows(base, sigma, g, need, out);
@@ -56,7 +56,8 @@ int smooth_exact_field(const struct field *base, double sigma,
 	const float *ins[3] = { base->p, base->q, base->w };
 	float *outs[3] = { out->p, out->q, out->w };
 	if (rc == 0)
-		rc = gauss_blur_planes(ins, outs, base->w ? 3 : 2, g, need, &kx, &ky);
+		rc = gauss_blur_into(ins, outs, base->w ? 3 : 2, g, need, &kx, &ky,
+		                     (size_t)g->w, 0, 0, done);
 	gauss_free(&kx);
 	gauss_free(&ky);
 	return rc;
@@ -88,12 +89,12 @@ static void *exact_start(const struct grid *g, const double *sigma, int b)
 static int exact_scale(void *state, const struct field *base,
                        const struct field *prev, double sigma_prev,
                        double sigma, const struct rect *need,
-                       struct field *out)
+                       struct field *out, struct rows_done *done)
 {
 	(void)prev;
 	(void)sigma_prev;
 	struct exact *s = state;
-	return smooth_exact_field(base, sigma, &s->g, need, out);
+	return smooth_exact_field(base, sigma, &s->g, need, out, done);
 }
 
 static void exact_stop(void *state)

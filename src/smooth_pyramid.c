@@ -678,7 +678,7 @@ static float *blurred_plane(const struct pyramid *s)
 static int pyramid_scale(void *state, const struct field *base,
                          const struct field *prev, double sigma_prev,
                          double sigma, const struct rect *need,
-                         struct field *out)
+                         struct field *out, struct rows_done *done)
 {
 	struct pyramid *s = state;
 	const struct grid *fg = &s->fine;
@@ -700,7 +700,7 @@ static int pyramid_scale(void *state, const struct field *base,
 		const struct field *from = chain ? prev : base;
 		double inc = chain ? increment(sigma_prev, sigma) : sigma;
 		s->full_sigma = sigma;
-		return smooth_exact_field(from, inc, fg, &n, out);
+		return smooth_exact_field(from, inc, fg, &n, out, done);
 	}
 	if (fg->w != s->g.w || fg->h != s->g.h) {
 		error_set("internal: a pyramid scale on a part of the region");
@@ -770,7 +770,7 @@ static int pyramid_keep(void *state, const struct field *base, int i,
 			return -1;
 		const float *ins[3] = { s->cur[0], s->cur[1], s->cur[2] };
 		int rc = gauss_blur_into(ins, s->kept[i].c, nch, &lg, &lr, &kx, &ky,
-		                         (size_t)kw, lr.x0, lr.y0);
+		                         (size_t)kw, lr.x0, lr.y0, NULL);
 		gauss_free(&kx);
 		gauss_free(&ky);
 		return rc;
