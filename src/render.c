@@ -1010,10 +1010,11 @@ static double bytes_per_px(const struct render_job *job)
 	 * A bound now: with coarse scales (render_first_coarse) the fields
 	 * cover only the core and its fine reach, the pyramid's domain stops
 	 * at the region's inner ends and the heights have one buffer, which
-	 * measured 30-40 bytes a region pixel at b = 9 and 13 (8192^2, default
-	 * limit); kept, so that the tiles are those whose speed was measured
-	 * (larger ones were no faster, smaller ones no slower at b = 9, 7 %
-	 * slower at b = 13). */
+	 * measured 35 and 29 bytes a region pixel at b = 9 and 13 (8192^2,
+	 * default limit: peak RSS less 54 MB for the process and its block
+	 * cache, over the region's pixels); kept, so that the tiles are
+	 * those whose speed was measured (larger ones were no faster, smaller
+	 * ones no slower at b = 9, 7 % slower at b = 13). */
 	double ch = job->holes ? 3 : 2, fields = render_reuses_base(job) ? 2 : 3;
 	double term = planes_of(job).layers >= 0 || job->attention ? 1 : 0;
 	return common + 4.0 * (fields * ch + term + 5.5);

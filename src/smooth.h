@@ -110,8 +110,9 @@ struct smooth_method {
 	 * two full-resolution fields instead of three. */
 	bool (*frees_base)(const double *sigma, int b, const struct ground *gr);
 	int (*prepare)(void *state, const struct field *base);
-	/* Optional, together, where FREES_BASE holds: PREPARE from the rows
-	 * ROWS makes, without the whole finest field.  FINE_REACH: how far
+	/* Optional, together, where FREES_BASE holds and there are coarse
+	 * scales: PREPARE (on a fresh state) from the rows ROWS makes, without
+	 * the whole finest field.  FINE_REACH: how far
 	 * (pixels) around the cells the renderer keeps the full-resolution
 	 * scales read the finest field.  After PREPARE_ROWS the fields SCALE
 	 * is given and makes (BASE, PREV, OUT) and its NEED lie on the grid

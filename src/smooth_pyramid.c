@@ -337,7 +337,7 @@ static void reduce_row_x(const float *r, const int *ix, int outw, int ka,
 	}
 }
 
-/* Output rows made together by reduce_plane: the x pass of the input
+/* Output rows made together by reduce_strips: the x pass of the input
  * rows they read (about 2 STRIP + 3) goes to a small buffer that the y
  * pass reads while it is in cache, and no plane-sized scratch is held. */
 #define REDUCE_STRIP 32
@@ -395,42 +395,80 @@ static void reduce_strip_y(const float *buf, int lo, const int *iy, int k0,
 	}
 }
 
-/* REDUCE one channel along both axes.  IX/IY give, for each output sample,
- * the 5 input indices.  An input row read by two strips is made twice,
- * the same floats both times. */
-static int reduce_plane(const float *in, int inw, float *out, int outw,
-                        int outh, const int *ix, const int *iy)
+/* REDUCE's input: NCH planes INW wide (PLANES), or the finest field's
+ * rows made on demand (ROWS; a region row Y is owned by the strip of
+ * output row (Y - O) / 2, O being where level row 0 sits: its centre
+ * tap). */
+struct reduce_in {
+	int nch, inw;
+	const float *const *planes;
+	const struct field_rows *rows;
+	long o;
+};
+
+/* REDUCE every channel of IN along both axes into OUT[c] (OUTW x OUTH).
+ * IX/IY give, for each output sample, the 5 input indices.  An input row
+ * read by two strips is made twice, the same floats both times. */
+static int reduce_strips(const struct reduce_in *in, float *const *out,
+                         int outw, int outh, const int *ix, const int *iy)
 {
-	int ka, kb;
+	int ka, kb, nch = in->nch, inw = in->inw;
 	reduce_span(ix, outw, &ka, &kb);
 	int nstrips = (outh + REDUCE_STRIP - 1) / REDUCE_STRIP, failed = 0;
 #pragma omp parallel
 	{
+		const struct field_rows *fr = in->rows;
+		void *m = fr ? fr->open(fr->data) : NULL;
+		float *made = m ? malloc(sizeof(float) * 3 * (size_t)inw) : NULL;
 		float *buf = NULL;
-		size_t cap = 0;            /* rows BUF holds */
+		size_t cap = 0;            /* rows of each channel BUF holds */
+		if (fr && !made) {
+#pragma omp atomic write
+			failed = 1;
+		}
 #pragma omp for schedule(dynamic, 1) nowait
 		for (int st = 0; st < nstrips; st++) {
+			if (fr && !made)
+				continue;
 			int k0 = st * REDUCE_STRIP;
 			int k1 = k0 + REDUCE_STRIP < outh ? k0 + REDUCE_STRIP : outh;
 			int lo, hi;
 			strip_rows(iy, k0, k1, &lo, &hi);
-			size_t rows = (size_t)(hi - lo + 1);
-			if (rows > cap) {
-				float *nb = realloc(buf, sizeof(float) * rows * (size_t)outw);
+			size_t nr = (size_t)(hi - lo + 1), plane = nr * (size_t)outw;
+			if (nr > cap) {
+				float *nb = realloc(buf, sizeof(float) * plane * nch);
 				if (!nb) {
 #pragma omp atomic write
 					failed = 1;
 					continue;
 				}
 				buf = nb;
-				cap = rows;
+				cap = nr;
 			}
-			for (int y = lo; y <= hi; y++)
-				reduce_row_x(in + (size_t)y * inw, ix, outw, ka, kb,
-				             buf + (size_t)(y - lo) * outw);
-			reduce_strip_y(buf, lo, iy, k0, k1, outw, out);
+			for (int y = lo; y <= hi; y++) {
+				const float *ch[3];
+				if (fr) {
+					long k = floor_div(y - in->o, 2);
+					float *w = nch > 2 ? made + 2 * inw : NULL;
+					fr->row(m, y, k >= k0 && k < k1, made, made + inw, w);
+					ch[0] = made;
+					ch[1] = made + inw;
+					ch[2] = w;
+				} else {
+					for (int c = 0; c < nch; c++)
+						ch[c] = in->planes[c] + (size_t)y * inw;
+				}
+				for (int c = 0; c < nch; c++)
+					reduce_row_x(ch[c], ix, outw, ka, kb,
+					             buf + c * plane + (size_t)(y - lo) * outw);
+			}
+			for (int c = 0; c < nch; c++)
+				reduce_strip_y(buf + c * plane, lo, iy, k0, k1, outw, out[c]);
 		}
 		free(buf);
+		free(made);
+		if (m)
+			fr->close(m);
 	}
 	if (failed) {
 		error_set("out of memory");
@@ -457,32 +495,41 @@ static void reduce_index(const struct axis *a, int L, int *idx)
 		}
 }
 
-/* Move the held field one level down (coarser): from BASE to level 1, or
- * from level L to L + 1. */
-static int pyramid_descend(struct pyramid *s, const struct field *base)
+/* Move the held field one level down (coarser), from IN: the finest
+ * field's (to level 1) or level L's (to L + 1). */
+static int descend_from(struct pyramid *s, const struct reduce_in *in)
 {
-	int L = s->level;
+	int L = s->level, nch = in->nch;
 	int nx = s->ax.len[L + 1], ny = s->ay.len[L + 1];
-	int inw = s->ax.len[L];
 	reduce_index(&s->ax, L, s->ix);
 	reduce_index(&s->ay, L, s->iy);
-	const float *src[3] = { base->p, base->q, base->w };
-	for (int c = 0; c < s->nch; c++) {
-		float *out = mem_alloc(sizeof(float) * (size_t)nx * (size_t)ny);
-		if (!out)
-			return -1;
-		if (reduce_plane(L ? s->cur[c] : src[c], inw, out, nx, ny, s->ix,
-		                 s->iy) < 0) {
-			mem_release(out);
-			return -1;
-		}
-		mem_release(s->cur[c]);
-		s->cur[c] = out;
+	float *out[3] = { NULL, NULL, NULL };
+	int rc = 0;
+	for (int c = 0; c < nch && rc == 0; c++)
+		if (!(out[c] = mem_alloc(sizeof(float) * (size_t)nx * (size_t)ny)))
+			rc = -1;
+	if (rc == 0)
+		rc = reduce_strips(in, out, nx, ny, s->ix, s->iy);
+	for (int c = 0; c < nch; c++) {
+		float *keep = rc == 0 ? out[c] : s->cur[c];
+		mem_release(rc == 0 ? s->cur[c] : out[c]);
+		s->cur[c] = keep;
 	}
-	s->level = L + 1;
-	return 0;
+	if (rc == 0)
+		s->level = L + 1;
+	return rc;
 }
 
+/* From BASE to level 1, or from level L to L + 1. */
+static int pyramid_descend(struct pyramid *s, const struct field *base)
+{
+	const float *planes[3] = { base->p, base->q, base->w };
+	if (s->level > 0)
+		for (int c = 0; c < 3; c++)
+			planes[c] = s->cur[c];
+	struct reduce_in in = { s->nch, s->ax.len[s->level], planes, NULL, 0 };
+	return descend_from(s, &in);
+}
 
 /* The cubic B-spline's two passes, one code for a whole scale and for
  * one row (the same floats either way).  Along x: cells [X0, X1) of the
@@ -901,110 +948,23 @@ static int pyramid_fine_reach(const void *state)
 	return s->reach[1] + smooth_exact_halo(w);
 }
 
-/* Level 1 from the rows ROWS makes: pyramid_descend's REDUCE from the
- * finest field, all its channels a strip at a time, each row made for
- * the strips that read it.  Region row Y is owned by the strip of output
- * row (Y - O) / 2, O being where level row 0 sits: its centre tap. */
+/* Level 1 from the rows ROWS makes (reduce_in): pyramid_descend's REDUCE
+ * from the finest field, all its channels a strip at a time, each row
+ * made for the strips that read it.  Only for a fresh state with pyramid
+ * scales (the renderer's coarse scales). */
 static int pyramid_prepare_rows(void *state, const struct field_rows *rows,
                                 const struct grid *fine)
 {
 	struct pyramid *s = state;
-	s->fine = *fine;
-	s->nch = rows->nch;
-	int w = s->g.w, h = s->g.h, nch = rows->nch, failed = 0;
 	if (s->lmax == 0 || s->level != 0) {
-		/* no pyramid: each row made once, for the fine field */
-#pragma omp parallel
-		{
-			void *m = rows->open(rows->data);
-			float *t = m ? malloc(sizeof(float) * 3 * (size_t)w) : NULL;
-			if (!t) {
-#pragma omp atomic write
-				failed = 1;
-			}
-#pragma omp for schedule(dynamic, 32) nowait
-			for (int y = 0; y < h; y++)
-				if (t)
-					rows->row(m, y, true, t, t + w, nch > 2 ? t + 2 * w : NULL);
-			free(t);
-			if (m)
-				rows->close(m);
-		}
-		if (failed)
-			error_set("out of memory");
-		return failed ? -1 : 0;
-	}
-	int nx = s->ax.len[1], ny = s->ay.len[1];
-	reduce_index(&s->ax, 0, s->ix);
-	reduce_index(&s->ay, 0, s->iy);
-	float *out[3] = { NULL, NULL, NULL };
-	for (int c = 0; c < nch; c++)
-		if (!(out[c] = mem_alloc(sizeof(float) * (size_t)nx * (size_t)ny))) {
-			for (int k = 0; k < c; k++)
-				mem_release(out[k]);
-			return -1;
-		}
-	int ka, kb;
-	reduce_span(s->ix, nx, &ka, &kb);
-	long o = s->ay.origin - s->ay.x0;
-	int nstrips = (ny + REDUCE_STRIP - 1) / REDUCE_STRIP;
-#pragma omp parallel
-	{
-		void *m = rows->open(rows->data);
-		float *row = m ? malloc(sizeof(float) * 3 * (size_t)w) : NULL;
-		float *buf = NULL;
-		size_t cap = 0;            /* rows of each channel BUF holds */
-		if (!row) {
-#pragma omp atomic write
-			failed = 1;
-		}
-#pragma omp for schedule(dynamic, 1) nowait
-		for (int st = 0; st < nstrips; st++) {
-			if (!row)
-				continue;
-			int k0 = st * REDUCE_STRIP;
-			int k1 = k0 + REDUCE_STRIP < ny ? k0 + REDUCE_STRIP : ny;
-			int lo, hi;
-			strip_rows(s->iy, k0, k1, &lo, &hi);
-			size_t nr = (size_t)(hi - lo + 1), plane = nr * (size_t)nx;
-			if (nr > cap) {
-				float *nb = realloc(buf, sizeof(float) * plane * nch);
-				if (!nb) {
-#pragma omp atomic write
-					failed = 1;
-					continue;
-				}
-				buf = nb;
-				cap = nr;
-			}
-			float *ch[3] = { row, row + w, nch > 2 ? row + 2 * w : NULL };
-			for (int y = lo; y <= hi; y++) {
-				long k = floor_div(y - o, 2);
-				rows->row(m, y, k >= k0 && k < k1, ch[0], ch[1], ch[2]);
-				for (int c = 0; c < nch; c++)
-					reduce_row_x(ch[c], s->ix, nx, ka, kb,
-					             buf + c * plane + (size_t)(y - lo) * nx);
-			}
-			for (int c = 0; c < nch; c++)
-				reduce_strip_y(buf + c * plane, lo, s->iy, k0, k1, nx, out[c]);
-		}
-		free(buf);
-		free(row);
-		if (m)
-			rows->close(m);
-	}
-	if (failed) {
-		for (int c = 0; c < nch; c++)
-			mem_release(out[c]);
-		error_set("out of memory");
+		error_set("internal: prepare_rows without a pyramid to start");
 		return -1;
 	}
-	for (int c = 0; c < nch; c++) {
-		mem_release(s->cur[c]);
-		s->cur[c] = out[c];
-	}
-	s->level = 1;
-	return 0;
+	s->fine = *fine;
+	s->nch = rows->nch;
+	struct reduce_in in = { rows->nch, s->g.w, NULL, rows,
+	                        s->ay.origin - s->ay.x0 };
+	return descend_from(s, &in);
 }
 
 static double pyramid_cost(double sigma)
