@@ -273,9 +273,9 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 			int y0 = ya + s * (int)run;
 			int y1 = y0 + run < ya + nh ? y0 + (int)run : ya + nh;
 			for (int pk = 0; pk < planes_per_item; pk++) {
-				int k0 = it / nruns + pk;
-				const float *in = ins[k0];
-				float *out = outs[k0];
+				int c = it / nruns + pk;    /* the plane */
+				const float *in = ins[c];
+				float *out = outs[c];
 				/* input row t is in slot (t - y0 + r) mod ring */
 #define SLOT(t) (buf + (size_t)(((t) - y0 + r) % ring) * nw)
 				for (int t = y0 - r; t < y0 + r; t++)
