@@ -22,7 +22,7 @@ libexshade_a_SOURCES = \
 	src/shade.h src/shade.c src/shade_lambert.c src/shade_cosine.c \
 	src/shade_toon.c src/shade_exaggerated.c src/shade_multidirectional.c \
 	src/shade_combined.c src/shade_igor.c src/shade_curvature.c \
-	src/smooth.h src/smooth.c src/gauss.h src/gauss.c src/smooth_exact.c \
+	src/smooth.h src/smooth.c src/gauss.h src/gauss.c src/convolve_variant.h src/smooth_exact.c \
 	src/smooth_pyramid.h src/smooth_pyramid.c \
 	src/tiles.h src/tiles.c src/render.h src/render.c \
 	src/output.h src/output.c src/exr.h src/exr.c \

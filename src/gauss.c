@@ -86,92 +86,58 @@ void gauss_free(struct gauss *g)
 	g->k = NULL;
 }
 
-/* The inner loops, compiled for AVX2 as well as the baseline and chosen
- * at load time: they are most of the cost of the exact blur. */
+/* The inner loops of the blur, one variant per vector width: a vector
+ * wider than the machine's is split by the compiler through memory, which
+ * made the AVX2 clone of one 16-float loop five times slower than the
+ * AVX-512 one.  The widest the CPU has is chosen at each call. */
+typedef float vf4 __attribute__((vector_size(16)));
+#define VARIANT base
+#define VEC vf4
+#define TARGET
+#include "convolve_variant.h"
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define HOT __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define HOT
+#define CONVOLVE_X86 1
+typedef float vf8 __attribute__((vector_size(32)));
+typedef float vf16 __attribute__((vector_size(64)));
+#define VARIANT avx2
+#define VEC vf8
+#define TARGET __attribute__((target("avx2")))
+#include "convolve_variant.h"
+#define VARIANT avx512
+#define VEC vf16
+#define TARGET __attribute__((target("avx512f")))
+#include "convolve_variant.h"
 #endif
-
-/* Both passes below make each output cell as
- *     o = g0 c;  o += g_t (lo_t + hi_t)  for t = 1 .. r, in that order,
- * the taps folded (the kernel is symmetric).  They run over blocks of
- * CB cells whose sums stay in registers while the taps go by, instead of
- * sweeping the whole output row once per tap; the floats are the same. */
-#define CB 64
-typedef float vcb __attribute__((vector_size(CB * sizeof(float) / 4)));
-
-/* An unaligned load of a block's vector (a macro: no vector crosses a
- * call, which -Wpsabi warns of in the baseline clone). */
-#define vload(p) __extension__({                                             \
-	vcb v_;                                                                  \
-	memcpy(&v_, (p), sizeof v_);                                             \
-	v_;                                                                      \
-})
-
-/* One block of CB cells (or N < CB of them, cell by cell) at OFF: with
- * ROWS (2r + 1 row pointers, the centre at r), tap t reads ROWS[r -+ t]
- * + OFF; without, it reads C -+ t. */
-static inline __attribute__((always_inline)) void
-convolve_block(const float *const *rows, size_t off, const float *c,
-               float *restrict out, int n, const float *restrict kern, int r)
-{
-	const float g0 = kern[r];
-	if (n == CB) {
-		enum { V = CB / 4 };
-		vcb a0 = g0 * vload(c), a1 = g0 * vload(c + V),
-		    a2 = g0 * vload(c + 2 * V), a3 = g0 * vload(c + 3 * V);
-		for (int t = 1; t <= r; t++) {
-			const float g = kern[r + t];
-			const float *lo = rows ? rows[r - t] + off : c - t,
-			            *hi = rows ? rows[r + t] + off : c + t;
-			a0 += g * (vload(lo) + vload(hi));
-			a1 += g * (vload(lo + V) + vload(hi + V));
-			a2 += g * (vload(lo + 2 * V) + vload(hi + 2 * V));
-			a3 += g * (vload(lo + 3 * V) + vload(hi + 3 * V));
-		}
-		memcpy(out, &a0, sizeof a0);
-		memcpy(out + V, &a1, sizeof a1);
-		memcpy(out + 2 * V, &a2, sizeof a2);
-		memcpy(out + 3 * V, &a3, sizeof a3);
-		return;
-	}
-	for (int x = 0; x < n; x++) {
-		float o = g0 * c[x];
-		for (int t = 1; t <= r; t++) {
-			const float *lo = rows ? rows[r - t] + off : c - t,
-			            *hi = rows ? rows[r + t] + off : c + t;
-			o += kern[r + t] * (lo[x] + hi[x]);
-		}
-		out[x] = o;
-	}
-}
 
 /* OUT[x] = sum_t k[t] SRC[x + t - r], x = 0..n-1.  SRC[j] for j in
  * -r..n-1+r must be readable. */
-HOT static void convolve_row(const float *restrict src, float *restrict out,
-                             int n, const float *restrict kern, int r)
+static void convolve_row(const float *restrict src, float *restrict out,
+                         int n, const float *restrict kern, int r)
 {
-	int x = 0;
-	for (; x + CB <= n; x += CB)
-		convolve_block(NULL, 0, src + x, out + x, CB, kern, r);
-	if (x < n)
-		convolve_block(NULL, 0, src + x, out + x, n - x, kern, r);
+#ifdef CONVOLVE_X86
+	if (__builtin_cpu_supports("avx512f"))
+		convolve_row_avx512(src, out, n, kern, r);
+	else if (__builtin_cpu_supports("avx2"))
+		convolve_row_avx2(src, out, n, kern, r);
+	else
+#endif
+		convolve_row_base(src, out, n, kern, r);
 }
 
-/* One output row along y: OUT = sum_t k[t] ROWS[t], the rows already
- * reflected, as pairs folded about the centre row. */
-HOT static void convolve_rows(const float *const *rows, float *restrict out,
-                              int n, const float *restrict kern, int r)
+/* One output row along y: OUT = sum_t k[t] ROWS[t]. */
+static void convolve_rows(const float *const *rows, float *restrict out,
+                          int n, const float *restrict kern, int r)
 {
-	int x = 0;
-	for (; x + CB <= n; x += CB)
-		convolve_block(rows, (size_t)x, rows[r] + x, out + x, CB, kern, r);
-	if (x < n)
-		convolve_block(rows, (size_t)x, rows[r] + x, out + x, n - x, kern, r);
+#ifdef CONVOLVE_X86
+	if (__builtin_cpu_supports("avx512f"))
+		convolve_rows_avx512(rows, out, n, kern, r);
+	else if (__builtin_cpu_supports("avx2"))
+		convolve_rows_avx2(rows, out, n, kern, r);
+	else
+#endif
+		convolve_rows_base(rows, out, n, kern, r);
 }
-
 
 /* PAD[i - LO] for columns i in [A, B) of region row ROW: the row's own
  * cell inside the region, else the reflected, clamped one. */

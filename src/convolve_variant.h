@@ -1,0 +1,106 @@
+/* convolve_variant.h - the inner loops of the exact blur for one vector
+ * width, included by gauss.c once per width with
+ *     VARIANT  the suffix of the names made here,
+ *     VEC      the vector type (a GCC vector of floats),
+ *     TARGET   the function attribute that lets the compiler use it.
+ * Each output cell is
+ *     o = g0 c;  o += g_t (lo_t + hi_t)  for t = 1 .. r, in that order,
+ * the taps folded (the kernel is symmetric), lane by lane whatever the
+ * width, so every variant makes the same floats.  The loops run over
+ * blocks of four vectors whose sums stay in registers while the taps go
+ * by; a block narrower than that is made cell by cell. */
+
+#define CAT_(a, b) a##_##b
+#define CAT(a, b) CAT_(a, b)
+#define BLOCK CAT(convolve_block, VARIANT)
+
+/* One block of CB cells (or N < CB of them) at OFF: with ROWS (2r + 1
+ * row pointers, the centre at r), tap t reads ROWS[r -+ t] + OFF;
+ * without, it reads C -+ t. */
+TARGET static inline __attribute__((always_inline)) void
+BLOCK(const float *const *rows, size_t off, const float *c,
+      float *restrict out, int n, const float *restrict kern, int r)
+{
+	enum { V = sizeof(VEC) / sizeof(float), CB = 4 * V };
+	const float g0 = kern[r];
+	if (n == CB) {
+		VEC a0, a1, a2, a3, l, h;
+#define LOAD(v, p) memcpy(&(v), (p), sizeof(VEC))
+		LOAD(a0, c);
+		LOAD(a1, c + V);
+		LOAD(a2, c + 2 * V);
+		LOAD(a3, c + 3 * V);
+		a0 *= g0;
+		a1 *= g0;
+		a2 *= g0;
+		a3 *= g0;
+		for (int t = 1; t <= r; t++) {
+			const float g = kern[r + t];
+			const float *lo = rows ? rows[r - t] + off : c - t,
+			            *hi = rows ? rows[r + t] + off : c + t;
+#define TAP(a, k)                                                            \
+	do {                                                                     \
+		LOAD(l, lo + (k) * V);                                               \
+		LOAD(h, hi + (k) * V);                                               \
+		a += g * (l + h);                                                    \
+	} while (0)
+			TAP(a0, 0);
+			TAP(a1, 1);
+			TAP(a2, 2);
+			TAP(a3, 3);
+#undef TAP
+		}
+#undef LOAD
+		memcpy(out, &a0, sizeof a0);
+		memcpy(out + V, &a1, sizeof a1);
+		memcpy(out + 2 * V, &a2, sizeof a2);
+		memcpy(out + 3 * V, &a3, sizeof a3);
+		return;
+	}
+	for (int x = 0; x < n; x++) {
+		float o = g0 * c[x];
+		for (int t = 1; t <= r; t++) {
+			const float *lo = rows ? rows[r - t] + off : c - t,
+			            *hi = rows ? rows[r + t] + off : c + t;
+			o += kern[r + t] * (lo[x] + hi[x]);
+		}
+		out[x] = o;
+	}
+}
+
+/* OUT[x] = sum_t k[t] SRC[x + t - r], x = 0..n-1.  SRC[j] for j in
+ * -r..n-1+r must be readable. */
+TARGET static void CAT(convolve_row, VARIANT)(const float *restrict src,
+                                              float *restrict out, int n,
+                                              const float *restrict kern,
+                                              int r)
+{
+	enum { CB = 4 * (int)(sizeof(VEC) / sizeof(float)) };
+	int x = 0;
+	for (; x + CB <= n; x += CB)
+		BLOCK(NULL, 0, src + x, out + x, CB, kern, r);
+	if (x < n)
+		BLOCK(NULL, 0, src + x, out + x, n - x, kern, r);
+}
+
+/* One output row along y: OUT = sum_t k[t] ROWS[t], the rows already
+ * reflected, as pairs folded about the centre row. */
+TARGET static void CAT(convolve_rows, VARIANT)(const float *const *rows,
+                                               float *restrict out, int n,
+                                               const float *restrict kern,
+                                               int r)
+{
+	enum { CB = 4 * (int)(sizeof(VEC) / sizeof(float)) };
+	int x = 0;
+	for (; x + CB <= n; x += CB)
+		BLOCK(rows, (size_t)x, rows[r] + x, out + x, CB, kern, r);
+	if (x < n)
+		BLOCK(rows, (size_t)x, rows[r] + x, out + x, n - x, kern, r);
+}
+
+#undef BLOCK
+#undef CAT
+#undef CAT_
+#undef VARIANT
+#undef VEC
+#undef TARGET
