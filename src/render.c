@@ -908,9 +908,19 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		bool shade = have_prev && band_shaded(&sh, i - 1);
 		struct fine_band fband = { &sh, prev, cur, i, 0 };
 		struct rows_done rd = { fine_band_rows, &fband, false };
+		/* Eq. 9's lights read n_{i+1} one cell around each core cell
+		 * (principal_light_row): the scale is made there too, within
+		 * F. */
+		struct rect need = core_f;
+		if (lit) {
+			need.x0 = need.x0 > 0 ? need.x0 - 1 : 0;
+			need.y0 = need.y0 > 0 ? need.y0 - 1 : 0;
+			need.x1 = need.x1 < gf.w ? need.x1 + 1 : gf.w;
+			need.y1 = need.y1 < gf.h ? need.y1 + 1 : gf.h;
+		}
 		t0 = timing_now();
 		if (sm->scale(state, &base, have_prev ? prev : &base, sp, sigma[i],
-		              &core_f, cur, shade && !lit ? &rd : NULL) < 0)
+		              &need, cur, shade && !lit ? &rd : NULL) < 0)
 			goto cleanup;
 		timing_add_team(TIMING_SMOOTH, t0);
 		timing_add_seconds(TIMING_SMOOTH, -fband.seconds);

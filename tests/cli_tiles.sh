@@ -56,6 +56,11 @@ for b in 2 3 4 5 6 7; do
 	tiled_equals "fractal 1500, b=$b" "$WORK/fractal.tif" -n $b -ot Float32
 done
 tiled_equals "fractal 1500, b=9, exact" "$WORK/fractal.tif" -n 9 --smooth exact -ot Float32
+# --principal's lights read the next scale one cell around each core cell
+# (that ring was once left unmade: stale memory, different per tiling)
+tiled_equals "fractal 1500, b=9, --principal 2" "$WORK/fractal.tif" -n 9 --principal 2 -ot Float32
+tiled_equals "fractal 1500, b=5, --principal 2, exact" "$WORK/fractal.tif" -n 5 --principal 2 --smooth exact -ot Float32
+mosaic_equals "fractal 1500, b=9, --principal 2" "$WORK/fractal.tif" -n 9 --principal 2 -ot Float32
 # round on the ground (method.md 3b): a raster in degrees at 70-71 N,
 # widths per row and per direction, and one whose last row is the pole
 gdal_translate -q -a_srs EPSG:4326 -a_ullr 30 71 31.25 69.75 "$WORK/fractal.tif" "$WORK/f70.tif"
@@ -65,6 +70,7 @@ for sm in pyramid exact; do
 	tiled_equals "fractal 1500 at 70 N, b=11, $sm" "$WORK/f70.tif" -n 11 --smooth $sm -ot Float32
 done
 tiled_equals "fractal 1500 at 70 N, b=5 (full resolution, chained)" "$WORK/f70.tif" -n 5 -ot Float32
+tiled_equals "fractal 1500 at 70 N, b=5, --principal 2" "$WORK/f70.tif" -n 5 --principal 2 -ot Float32
 tiled_equals "fractal 1500 to the pole, b=11" "$WORK/pole.tif" -n 11 -ot Float32
 mosaic_equals "fractal 1500 to the pole, b=10, 200m" "$WORK/pole.tif" -n 10 --sigma 200m -ot Float32
 # Output layouts.  GeoTIFF is tiled 256 x 256 by default and tiles are
