@@ -98,6 +98,66 @@ TARGET static void CAT(convolve_rows, VARIANT)(const float *const *rows,
 		BLOCK(rows, (size_t)x, rows[r] + x, out + x, n - x, kern, r);
 }
 
+/* Two output rows along y at once, O0 about ROWS[r] and O1 about
+ * ROWS[r + 1] (ROWS: 2r + 2 row pointers): each row read serves both,
+ * the row loaded for one tap of O0 being the one O1 reads at the next,
+ * so the pass loads each row once instead of twice.  Each cell is summed
+ * as convolve_rows sums it. */
+TARGET static void CAT(convolve_rows2, VARIANT)(const float *const *rows,
+                                                float *restrict o0,
+                                                float *restrict o1, int n,
+                                                const float *restrict kern,
+                                                int r)
+{
+	enum { V = sizeof(VEC) / sizeof(float) };
+	const float g0 = kern[r];
+	int x = 0;
+	for (; x + 2 * V <= n; x += 2 * V) {
+		/* l*: the row y - t + 1 (O1's lower row at tap t), h*: y + t (O0's
+		 * upper row at tap t), both read at the tap before */
+		VEC a0, a1, b0, b1, l0, l1, h0, h1, nl0, nl1, nh0, nh1;
+#define LOAD(v, p) memcpy(&(v), (p), sizeof(VEC))
+		LOAD(l0, rows[r] + x);
+		LOAD(l1, rows[r] + x + V);
+		LOAD(h0, rows[r + 1] + x);
+		LOAD(h1, rows[r + 1] + x + V);
+		a0 = g0 * l0;
+		a1 = g0 * l1;
+		b0 = g0 * h0;
+		b1 = g0 * h1;
+		for (int t = 1; t <= r; t++) {
+			const float g = kern[r + t];
+			const float *lo = rows[r - t] + x, *hi = rows[r + 1 + t] + x;
+			LOAD(nl0, lo);
+			LOAD(nl1, lo + V);
+			LOAD(nh0, hi);
+			LOAD(nh1, hi + V);
+			a0 += g * (nl0 + h0);
+			a1 += g * (nl1 + h1);
+			b0 += g * (l0 + nh0);
+			b1 += g * (l1 + nh1);
+			l0 = nl0;
+			l1 = nl1;
+			h0 = nh0;
+			h1 = nh1;
+		}
+#undef LOAD
+		memcpy(o0 + x, &a0, sizeof a0);
+		memcpy(o0 + x + V, &a1, sizeof a1);
+		memcpy(o1 + x, &b0, sizeof b0);
+		memcpy(o1 + x + V, &b1, sizeof b1);
+	}
+	for (; x < n; x++) {
+		float a = g0 * rows[r][x], c = g0 * rows[r + 1][x];
+		for (int t = 1; t <= r; t++) {
+			a += kern[r + t] * (rows[r - t][x] + rows[r + t][x]);
+			c += kern[r + t] * (rows[r + 1 - t][x] + rows[r + 1 + t][x]);
+		}
+		o0[x] = a;
+		o1[x] = c;
+	}
+}
+
 #undef BLOCK
 #undef CAT
 #undef CAT_

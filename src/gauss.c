@@ -139,6 +139,21 @@ static void convolve_rows(const float *const *rows, float *restrict out,
 		convolve_rows_base(rows, out, n, kern, r);
 }
 
+/* Two output rows along y: O0 about ROWS[r], O1 about ROWS[r + 1]. */
+static void convolve_rows2(const float *const *rows, float *restrict o0,
+                           float *restrict o1, int n,
+                           const float *restrict kern, int r)
+{
+#ifdef CONVOLVE_X86
+	if (__builtin_cpu_supports("avx512f"))
+		convolve_rows2_avx512(rows, o0, o1, n, kern, r);
+	else if (__builtin_cpu_supports("avx2"))
+		convolve_rows2_avx2(rows, o0, o1, n, kern, r);
+	else
+#endif
+		convolve_rows2_base(rows, o0, o1, n, kern, r);
+}
+
 /* PAD[i - LO] for columns i in [A, B) of region row ROW: the row's own
  * cell inside the region, else the reflected, clamped one. */
 static void pad_columns(const float *row, const struct grid *g, int a, int b,
@@ -173,14 +188,26 @@ static void x_pass_row(const float *in, const struct grid *g, int t, int xa,
 		convolve_row(pad + rx + xr, o + xr, nw - xr, kx->k, rx);
 }
 
-/* A work item is a run of output rows, made top to bottom: the x pass of
- * each input row goes into a ring of 2r + 1 rows, once, and the y pass
- * reads the ring while it is in cache; no raster-sized scratch is
+/* A work item is a run of output rows, made top to bottom, two at a
+ * time: the x pass of each input row goes into a ring of 2r + 2 rows,
+ * once, and the y pass reads the ring while it is in cache; no raster-sized scratch is
  * needed.  Runs of at most RUN_MAX rows, fewer where that leaves too few
  * items to share among the threads (the floats are the same either
  * way). */
 #define RUN_MAX 256
 #define RUN_MIN 32
+
+/* The floats from one ring row to the next, at least NW: an odd number of
+ * 64-byte lines, so that the rows' cells of a column fall in different
+ * sets of the first-level cache.  A stride of a multiple of 4 KiB (a
+ * region 2048 wide) put the 2r + 1 rows the y pass reads in one set,
+ * more than its ways: the pass then ran from the second level, twice as
+ * slow. */
+static size_t ring_stride(int nw)
+{
+	size_t lines = ((size_t)nw + 15) / 16;
+	return (lines | 1) * 16;
+}
 
 int gauss_blur_into(const float *const *ins, float *const *outs, int np,
                     const struct grid *g, const struct rect *need,
@@ -203,10 +230,12 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 	int items_per_run = done ? 1 : np, planes_per_item = done ? np : 1;
 	long run = (long)nh * items_per_run / (4L * nt);
 	run = run > RUN_MAX ? RUN_MAX : run < RUN_MIN ? RUN_MIN : run;
-	int nruns = (int)((nh + run - 1) / run), ring = 2 * r + 1;
+	/* the ring holds the 2r + 2 rows two output rows read */
+	int nruns = (int)((nh + run - 1) / run), ring = 2 * r + 2;
 	/* Each thread's ring and padded row, in one buffer of the pool: made
 	 * once per run, not faulted in afresh at every call. */
-	size_t per = ((size_t)nw * ring + (size_t)(nw + 2 * rx) + 15) / 16 * 16;
+	size_t rs = ring_stride(nw);
+	size_t per = (rs * ring + (size_t)(nw + 2 * rx) + 15) / 16 * 16;
 	float *scratch = mem_alloc(sizeof(float) * per * (size_t)nt);
 	if (!scratch)
 		return -1;
@@ -225,7 +254,7 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 #endif
 		bool own = id >= nt;
 		float *buf = own ? malloc(sizeof(float) * per) : scratch + per * id;
-		float *pad = buf ? buf + (size_t)nw * ring : NULL;
+		float *pad = buf ? buf + rs * ring : NULL;
 		const float **rows = malloc(sizeof(float *) * (size_t)ring);
 		if (!buf || !rows) {
 #pragma omp atomic write
@@ -243,17 +272,20 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 				const float *in = ins[c];
 				float *out = outs[c];
 				/* input row t is in slot (t - y0 + r) mod ring */
-#define SLOT(t) (buf + (size_t)(((t) - y0 + r) % ring) * nw)
+#define SLOT(t) (buf + (size_t)(((t) - y0 + r) % ring) * rs)
 				for (int t = y0 - r; t < y0 + r; t++)
 					x_pass_row(in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
-				for (int y = y0; y < y1; y++) {
-					x_pass_row(in, g, y + r, xa, nw, kx, xl, xr, pad,
-					           SLOT(y + r));
-					for (int k = 0; k < ring; k++)
+				for (int y = y0; y < y1; y += 2) {
+					float *o = out + (size_t)(y - oy) * ostride + (xa - ox);
+					bool pair = y + 1 < y1;
+					for (int t = y + r; t <= y + r + pair; t++)
+						x_pass_row(in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
+					for (int k = 0; k < 2 * r + 1 + pair; k++)
 						rows[k] = SLOT(y - r + k);
-					convolve_rows(rows,
-					              out + (size_t)(y - oy) * ostride + (xa - ox),
-					              nw, ky->k, r);
+					if (pair)
+						convolve_rows2(rows, o, o + ostride, nw, ky->k, r);
+					else
+						convolve_rows(rows, o, nw, ky->k, r);
 				}
 #undef SLOT
 			}
