@@ -8,11 +8,16 @@
  * the taps folded (the kernel is symmetric), lane by lane whatever the
  * width, so every variant makes the same floats.  The loops run over
  * blocks of four vectors whose sums stay in registers while the taps go
- * by; a block narrower than that is made cell by cell. */
+ * by; a block narrower than that is made cell by cell.  It defines
+ * convolver_VARIANT, a struct convolver of its three loops. */
 
 #define CAT_(a, b) a##_##b
 #define CAT(a, b) CAT_(a, b)
 #define BLOCK CAT(convolve_block, VARIANT)
+#define BLOCKS CAT(convolve_blocks, VARIANT)
+/* An unaligned load of a vector (no vector crosses a call, which
+ * -Wpsabi warns of in the baseline). */
+#define LOAD(v, p) memcpy(&(v), (p), sizeof(VEC))
 
 /* One block of CB cells (or N < CB of them) at OFF: with ROWS (2r + 1
  * row pointers, the centre at r), tap t reads ROWS[r -+ t] + OFF;
@@ -25,7 +30,6 @@ BLOCK(const float *const *rows, size_t off, const float *c,
 	const float g0 = kern[r];
 	if (n == CB) {
 		VEC a0, a1, a2, a3, l, h;
-#define LOAD(v, p) memcpy(&(v), (p), sizeof(VEC))
 		LOAD(a0, c);
 		LOAD(a1, c + V);
 		LOAD(a2, c + 2 * V);
@@ -50,7 +54,6 @@ BLOCK(const float *const *rows, size_t off, const float *c,
 			TAP(a3, 3);
 #undef TAP
 		}
-#undef LOAD
 		memcpy(out, &a0, sizeof a0);
 		memcpy(out + V, &a1, sizeof a1);
 		memcpy(out + 2 * V, &a2, sizeof a2);
@@ -68,6 +71,21 @@ BLOCK(const float *const *rows, size_t off, const float *c,
 	}
 }
 
+/* N cells in blocks from C (ROWS and C as for BLOCK, the offset into
+ * the rows the cell's); ROWS is a constant at each call, so the test of
+ * it is compiled away. */
+TARGET static inline __attribute__((always_inline)) void
+BLOCKS(const float *const *rows, const float *c, float *restrict out, int n,
+       const float *restrict kern, int r)
+{
+	enum { CB = 4 * (int)(sizeof(VEC) / sizeof(float)) };
+	int x = 0;
+	for (; x + CB <= n; x += CB)
+		BLOCK(rows, rows ? (size_t)x : 0, c + x, out + x, CB, kern, r);
+	if (x < n)
+		BLOCK(rows, rows ? (size_t)x : 0, c + x, out + x, n - x, kern, r);
+}
+
 /* OUT[x] = sum_t k[t] SRC[x + t - r], x = 0..n-1.  SRC[j] for j in
  * -r..n-1+r must be readable. */
 TARGET static void CAT(convolve_row, VARIANT)(const float *restrict src,
@@ -75,12 +93,7 @@ TARGET static void CAT(convolve_row, VARIANT)(const float *restrict src,
                                               const float *restrict kern,
                                               int r)
 {
-	enum { CB = 4 * (int)(sizeof(VEC) / sizeof(float)) };
-	int x = 0;
-	for (; x + CB <= n; x += CB)
-		BLOCK(NULL, 0, src + x, out + x, CB, kern, r);
-	if (x < n)
-		BLOCK(NULL, 0, src + x, out + x, n - x, kern, r);
+	BLOCKS(NULL, src, out, n, kern, r);
 }
 
 /* One output row along y: OUT = sum_t k[t] ROWS[t], the rows already
@@ -90,12 +103,7 @@ TARGET static void CAT(convolve_rows, VARIANT)(const float *const *rows,
                                                const float *restrict kern,
                                                int r)
 {
-	enum { CB = 4 * (int)(sizeof(VEC) / sizeof(float)) };
-	int x = 0;
-	for (; x + CB <= n; x += CB)
-		BLOCK(rows, (size_t)x, rows[r] + x, out + x, CB, kern, r);
-	if (x < n)
-		BLOCK(rows, (size_t)x, rows[r] + x, out + x, n - x, kern, r);
+	BLOCKS(rows, rows[r], out, n, kern, r);
 }
 
 /* Two output rows along y at once, O0 about ROWS[r] and O1 about
@@ -115,8 +123,7 @@ TARGET static void CAT(convolve_rows2, VARIANT)(const float *const *rows,
 	for (; x + 2 * V <= n; x += 2 * V) {
 		/* l*: the row y - t + 1 (O1's lower row at tap t), h*: y + t (O0's
 		 * upper row at tap t), both read at the tap before */
-		VEC a0, a1, b0, b1, l0, l1, h0, h1, nl0, nl1, nh0, nh1;
-#define LOAD(v, p) memcpy(&(v), (p), sizeof(VEC))
+		VEC a0, a1, b0, b1, l0, l1, h0, h1, nl, nh;
 		LOAD(l0, rows[r] + x);
 		LOAD(l1, rows[r] + x + V);
 		LOAD(h0, rows[r + 1] + x);
@@ -128,20 +135,20 @@ TARGET static void CAT(convolve_rows2, VARIANT)(const float *const *rows,
 		for (int t = 1; t <= r; t++) {
 			const float g = kern[r + t];
 			const float *lo = rows[r - t] + x, *hi = rows[r + 1 + t] + x;
-			LOAD(nl0, lo);
-			LOAD(nl1, lo + V);
-			LOAD(nh0, hi);
-			LOAD(nh1, hi + V);
-			a0 += g * (nl0 + h0);
-			a1 += g * (nl1 + h1);
-			b0 += g * (l0 + nh0);
-			b1 += g * (l1 + nh1);
-			l0 = nl0;
-			l1 = nl1;
-			h0 = nh0;
-			h1 = nh1;
+			/* one vector at a time, so that few are live at once */
+#define TAP2(a, b, l, h, k)                                                  \
+	do {                                                                     \
+		LOAD(nl, lo + (k) * V);                                              \
+		LOAD(nh, hi + (k) * V);                                              \
+		a += g * (nl + h);                                                   \
+		b += g * (l + nh);                                                   \
+		l = nl;                                                              \
+		h = nh;                                                              \
+	} while (0)
+			TAP2(a0, b0, l0, h0, 0);
+			TAP2(a1, b1, l1, h1, 1);
+#undef TAP2
 		}
-#undef LOAD
 		memcpy(o0 + x, &a0, sizeof a0);
 		memcpy(o0 + x + V, &a1, sizeof a1);
 		memcpy(o1 + x, &b0, sizeof b0);
@@ -158,6 +165,14 @@ TARGET static void CAT(convolve_rows2, VARIANT)(const float *const *rows,
 	}
 }
 
+/* This width's loops, for the dispatch in gauss.c. */
+static const struct convolver CAT(convolver, VARIANT) = {
+	CAT(convolve_row, VARIANT), CAT(convolve_rows, VARIANT),
+	CAT(convolve_rows2, VARIANT),
+};
+
+#undef LOAD
+#undef BLOCKS
 #undef BLOCK
 #undef CAT
 #undef CAT_

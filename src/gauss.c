@@ -89,7 +89,21 @@ void gauss_free(struct gauss *g)
 /* The inner loops of the blur, one variant per vector width: a vector
  * wider than the machine's is split by the compiler through memory, which
  * made the AVX2 clone of one 16-float loop five times slower than the
- * AVX-512 one.  The widest the CPU has is chosen at each call. */
+ * AVX-512 one. */
+struct convolver {
+	/* OUT[x] = sum_t k[t] SRC[x + t - r], x = 0..n-1; SRC[j] for j in
+	 * -r..n-1+r must be readable */
+	void (*row)(const float *restrict src, float *restrict out, int n,
+	            const float *restrict kern, int r);
+	/* one output row along y: OUT = sum_t k[t] ROWS[t] (2r + 1 rows) */
+	void (*rows)(const float *const *rows, float *restrict out, int n,
+	             const float *restrict kern, int r);
+	/* two: O0 about ROWS[r], O1 about ROWS[r + 1] (2r + 2 rows) */
+	void (*rows2)(const float *const *rows, float *restrict o0,
+	              float *restrict o1, int n, const float *restrict kern,
+	              int r);
+};
+
 typedef float vf4 __attribute__((vector_size(16)));
 #define VARIANT base
 #define VEC vf4
@@ -97,7 +111,6 @@ typedef float vf4 __attribute__((vector_size(16)));
 #include "convolve_variant.h"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define CONVOLVE_X86 1
 typedef float vf8 __attribute__((vector_size(32)));
 typedef float vf16 __attribute__((vector_size(64)));
 #define VARIANT avx2
@@ -110,48 +123,17 @@ typedef float vf16 __attribute__((vector_size(64)));
 #include "convolve_variant.h"
 #endif
 
-/* OUT[x] = sum_t k[t] SRC[x + t - r], x = 0..n-1.  SRC[j] for j in
- * -r..n-1+r must be readable. */
-static void convolve_row(const float *restrict src, float *restrict out,
-                         int n, const float *restrict kern, int r)
+/* The widest variant the CPU runs (a test of a word libgcc fills at
+ * load time). */
+static const struct convolver *convolver(void)
 {
-#ifdef CONVOLVE_X86
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 	if (__builtin_cpu_supports("avx512f"))
-		convolve_row_avx512(src, out, n, kern, r);
-	else if (__builtin_cpu_supports("avx2"))
-		convolve_row_avx2(src, out, n, kern, r);
-	else
+		return &convolver_avx512;
+	if (__builtin_cpu_supports("avx2"))
+		return &convolver_avx2;
 #endif
-		convolve_row_base(src, out, n, kern, r);
-}
-
-/* One output row along y: OUT = sum_t k[t] ROWS[t]. */
-static void convolve_rows(const float *const *rows, float *restrict out,
-                          int n, const float *restrict kern, int r)
-{
-#ifdef CONVOLVE_X86
-	if (__builtin_cpu_supports("avx512f"))
-		convolve_rows_avx512(rows, out, n, kern, r);
-	else if (__builtin_cpu_supports("avx2"))
-		convolve_rows_avx2(rows, out, n, kern, r);
-	else
-#endif
-		convolve_rows_base(rows, out, n, kern, r);
-}
-
-/* Two output rows along y: O0 about ROWS[r], O1 about ROWS[r + 1]. */
-static void convolve_rows2(const float *const *rows, float *restrict o0,
-                           float *restrict o1, int n,
-                           const float *restrict kern, int r)
-{
-#ifdef CONVOLVE_X86
-	if (__builtin_cpu_supports("avx512f"))
-		convolve_rows2_avx512(rows, o0, o1, n, kern, r);
-	else if (__builtin_cpu_supports("avx2"))
-		convolve_rows2_avx2(rows, o0, o1, n, kern, r);
-	else
-#endif
-		convolve_rows2_base(rows, o0, o1, n, kern, r);
+	return &convolver_base;
 }
 
 /* PAD[i - LO] for columns i in [A, B) of region row ROW: the row's own
@@ -169,40 +151,41 @@ static void pad_columns(const float *row, const struct grid *g, int a, int b,
  * XA - RX .. XA + NW - 1 + RX of it, the cells [XL, XR) straight from the
  * row, those nearer its ends than RX from a padded copy (PAD) of the
  * columns they read. */
-static void x_pass_row(const float *in, const struct grid *g, int t, int xa,
-                       int nw, const struct gauss *kx, int xl, int xr,
-                       float *pad, float *o)
+static void x_pass_row(const struct convolver *cv, const float *in,
+                       const struct grid *g, int t, int xa, int nw,
+                       const struct gauss *kx, int xl, int xr, float *pad,
+                       float *o)
 {
 	int rx = kx->r, lo = xa - rx;
 	const float *row =
 	    in + (size_t)grid_index(t, g->y0, g->h, g->raster_h) * g->w;
 	if (xr > xl)
-		convolve_row(row + xa + xl, o + xl, xr - xl, kx->k, rx);
+		cv->row(row + xa + xl, o + xl, xr - xl, kx->k, rx);
 	if (xl > 0)
 		pad_columns(row, g, lo, xa + xl + rx, lo, pad);
 	if (xr < nw)
 		pad_columns(row, g, xa + xr - rx, xa + nw + rx, lo, pad);
 	if (xl > 0)
-		convolve_row(pad + rx, o, xl, kx->k, rx);
+		cv->row(pad + rx, o, xl, kx->k, rx);
 	if (xr < nw)
-		convolve_row(pad + rx + xr, o + xr, nw - xr, kx->k, rx);
+		cv->row(pad + rx + xr, o + xr, nw - xr, kx->k, rx);
 }
 
 /* A work item is a run of output rows, made top to bottom, two at a
  * time: the x pass of each input row goes into a ring of 2r + 2 rows,
- * once, and the y pass reads the ring while it is in cache; no raster-sized scratch is
- * needed.  Runs of at most RUN_MAX rows, fewer where that leaves too few
- * items to share among the threads (the floats are the same either
- * way). */
+ * once, and the y pass reads the ring while it is in cache; no
+ * raster-sized scratch is needed.  Runs of at most RUN_MAX rows, fewer
+ * where that leaves too few items to share among the threads (the floats
+ * are the same either way). */
 #define RUN_MAX 256
 #define RUN_MIN 32
 
 /* The floats from one ring row to the next, at least NW: an odd number of
  * 64-byte lines, so that the rows' cells of a column fall in different
  * sets of the first-level cache.  A stride of a multiple of 4 KiB (a
- * region 2048 wide) put the 2r + 1 rows the y pass reads in one set,
- * more than its ways: the pass then ran from the second level, twice as
- * slow. */
+ * span 2048 wide, as a tile's core is) put the rows the y pass reads in
+ * one set, more than its ways: at r = 12 that pass took 1.8 times as
+ * long in a microbenchmark. */
 static size_t ring_stride(int nw)
 {
 	size_t lines = ((size_t)nw + 15) / 16;
@@ -215,6 +198,7 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
                     size_t ostride, int ox, int oy, struct rows_done *done)
 {
 	int failed = 0, w = g->w, r = ky->r, rx = kx->r;
+	const struct convolver *cv = convolver();
 	struct rect all = { 0, 0, w, g->h };
 	const struct rect *n = need ? need : &all;
 	int xa = n->x0, nw = n->x1 - n->x0, ya = n->y0, nh = n->y1 - n->y0;
@@ -274,18 +258,18 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 				/* input row t is in slot (t - y0 + r) mod ring */
 #define SLOT(t) (buf + (size_t)(((t) - y0 + r) % ring) * rs)
 				for (int t = y0 - r; t < y0 + r; t++)
-					x_pass_row(in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
+					x_pass_row(cv, in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
 				for (int y = y0; y < y1; y += 2) {
 					float *o = out + (size_t)(y - oy) * ostride + (xa - ox);
 					bool pair = y + 1 < y1;
 					for (int t = y + r; t <= y + r + pair; t++)
-						x_pass_row(in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
+						x_pass_row(cv, in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
 					for (int k = 0; k < 2 * r + 1 + pair; k++)
 						rows[k] = SLOT(y - r + k);
 					if (pair)
-						convolve_rows2(rows, o, o + ostride, nw, ky->k, r);
+						cv->rows2(rows, o, o + ostride, nw, ky->k, r);
 					else
-						convolve_rows(rows, o, nw, ky->k, r);
+						cv->rows(rows, o, nw, ky->k, r);
 				}
 #undef SLOT
 			}
@@ -349,6 +333,7 @@ int gauss_blur_rows(const float *in, float *out, const struct grid *g,
                     const double *sy)
 {
 	int failed = 0, w = g->w, h = g->h;
+	const struct convolver *cv = convolver();
 	struct rect all = { 0, 0, w, h };
 	const struct rect *n = need ? need : &all;
 	int xa = n->x0, nw = n->x1 - n->x0;
@@ -398,7 +383,7 @@ int gauss_blur_rows(const float *in, float *out, const struct grid *g,
 			for (int k = 0; k <= 2 * r; k++)
 				rows[k] = in + (size_t)grid_index(y + k - r, g->y0, h,
 				                                  g->raster_h) * w + ia;
-			convolve_rows(rows, span + ia, ib - ia, ky.k, r);
+			cv->rows(rows, span + ia, ib - ia, ky.k, r);
 			/* ... then that one row along x, with Y's kernel. */
 			memcpy(pad + (ia - lo), span + ia, sizeof(float) * (size_t)(ib - ia));
 			for (int i = lo; i < ia; i++) {
@@ -411,7 +396,7 @@ int gauss_blur_rows(const float *in, float *out, const struct grid *g,
 				pad[i - lo] = j >= ia && j < ib ? span[j]
 				                                : column_y(in, g, y, j, &ky);
 			}
-			convolve_row(pad + rx, out + (size_t)y * w + xa, nw, kx.k, rx);
+			cv->row(pad + rx, out + (size_t)y * w + xa, nw, kx.k, rx);
 		}
 		gauss_free(&kx);
 		gauss_free(&ky);

@@ -16,6 +16,10 @@
 
 #include "smooth.h"
 
+/* The cells around a cell whose smoothed slopes its light reads (central
+ * differences). */
+#define PRINCIPAL_REACH 1
+
 /* Lights for the W cells of region row Y from region column X, from the
  * smoothed field F (unnormalised m = (-w zx, -w zy, w)) of the region G,
  * with ground spacing DX, DY (of the row), strength s = STRENGTH (ground

@@ -803,12 +803,8 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 	 * they cover the region. */
 	bool rows_fine = reuse && first <= b && sm->prepare_rows && sm->fine_reach;
 	struct rect f = { 0, 0, w, h };
-	if (rows_fine) {
-		int e = sm->fine_reach(state);
-		f = (struct rect){ cx - e > 0 ? cx - e : 0, cy - e > 0 ? cy - e : 0,
-		                   cx + cw + e < w ? cx + cw + e : w,
-		                   cy + ch + e < h ? cy + ch + e : h };
-	}
+	if (rows_fine)
+		f = rect_grow(core, sm->fine_reach(state), w, h);
 	sh.fx0 = f.x0;
 	sh.fy0 = f.y0;
 	sh.fw = f.x1 - f.x0;
@@ -908,16 +904,10 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		bool shade = have_prev && band_shaded(&sh, i - 1);
 		struct fine_band fband = { &sh, prev, cur, i, 0 };
 		struct rows_done rd = { fine_band_rows, &fband, false };
-		/* Eq. 9's lights read n_{i+1} one cell around each core cell
-		 * (principal_light_row): the scale is made there too, within
-		 * F. */
-		struct rect need = core_f;
-		if (lit) {
-			need.x0 = need.x0 > 0 ? need.x0 - 1 : 0;
-			need.y0 = need.y0 > 0 ? need.y0 - 1 : 0;
-			need.x1 = need.x1 < gf.w ? need.x1 + 1 : gf.w;
-			need.y1 = need.y1 < gf.h ? need.y1 + 1 : gf.h;
-		}
+		/* Eq. 9's lights read n_{i+1} around each core cell: the scale
+		 * is made there too, within F. */
+		struct rect need =
+		    lit ? rect_grow(core_f, PRINCIPAL_REACH, gf.w, gf.h) : core_f;
 		t0 = timing_now();
 		if (sm->scale(state, &base, have_prev ? prev : &base, sp, sigma[i],
 		              &need, cur, shade && !lit ? &rd : NULL) < 0)

@@ -18,6 +18,14 @@ int grid_index(int i, int x0, int n, int nr)
 	return p < 0 ? 0 : p >= n ? n - 1 : p;
 }
 
+struct rect rect_grow(struct rect r, int e, int w, int h)
+{
+	return (struct rect){ r.x0 - e > 0 ? r.x0 - e : 0,
+		                  r.y0 - e > 0 ? r.y0 - e : 0,
+		                  r.x1 + e < w ? r.x1 + e : w,
+		                  r.y1 + e < h ? r.y1 + e : h };
+}
+
 const struct smooth_method *smooth_find(const char *name)
 {
 	for (int i = 0; smooth_methods[i]; i++)

@@ -55,6 +55,9 @@ struct rect {
 	int x0, y0, x1, y1;
 };
 
+/* R grown by E cells on every side, within [0, W) x [0, H). */
+struct rect rect_grow(struct rect r, int e, int w, int h);
+
 /* Region index I along an axis (region at X0, N long, raster NR long)
  * of the value a blur reads: reflected at the raster's edges, then
  * clamped into the region. */

@@ -731,13 +731,8 @@ static int pyramid_scale(void *state, const struct field *base,
 	const struct grid *fg = &s->fine;
 	struct rect all = { 0, 0, fg->w, fg->h }, n = need ? *need : all;
 	for (int i = 1; i <= s->b; i++)
-		if (s->sigma[i] == sigma) {
-			int e = s->reach[i];
-			n.x0 = n.x0 - e > 0 ? n.x0 - e : 0;
-			n.y0 = n.y0 - e > 0 ? n.y0 - e : 0;
-			n.x1 = n.x1 + e < fg->w ? n.x1 + e : fg->w;
-			n.y1 = n.y1 + e < fg->h ? n.y1 + e : fg->h;
-		}
+		if (s->sigma[i] == sigma)
+			n = rect_grow(n, s->reach[i], fg->w, fg->h);
 	int L;
 	double res;
 	if (!use_pyramid(sigma, &s->gr, &L, &res)) {
