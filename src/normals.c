@@ -306,3 +306,101 @@ double normals_field_row(const double *zx, const double *zy, int w,
 		field_row_1(zx, zy, w, p, q);
 	return count ? steepest_row(zx, zy, w) : 0.0;
 }
+
+/* The inner cells of normals_horn_field_row(): inner(), the bound and
+ * field_cells() at once, without inner()'s selects (a NaN neighbour
+ * gives a NaN slope here, which BAD reports).  Returns whether every
+ * cell was neither NaN nor steeper than NORMALS_STEEPEST, and sets
+ * *BEST to the bits of the largest |zx| or |zy| (steepest_row()'s). */
+static inline __attribute__((always_inline)) bool
+horn_field_cells(const float *restrict up, const float *restrict mid,
+                 const float *restrict down, int w, double inv8dx,
+                 double inv8dy, float *restrict p, float *restrict q,
+                 float *restrict wt, int has_w, int64_t *best)
+{
+	const int64_t abs = INT64_MAX;
+	int64_t m = 0;
+	int bad = 0;
+	for (int c = 1; c < w - 1; c++) {
+		double e = mid[c + 1];
+		double a = up[c], b = up[c + 1], cc = up[c + 2];
+		double d = mid[c], f = mid[c + 2];
+		double g = down[c], h = down[c + 1], i = down[c + 2];
+		double x = ((cc + 2 * f + i) - (a + 2 * d + g)) * inv8dx;
+		double y = ((a + 2 * b + cc) - (g + 2 * h + i)) * inv8dy;
+		x = x + 0 * e;
+		y = y + 0 * e;
+		bad |= (x != x) | (y != y) | (fabs(x) > NORMALS_STEEPEST) |
+		       (fabs(y) > NORMALS_STEEPEST);
+		p[c] = (float)-x;
+		q[c] = (float)-y;
+		if (has_w)
+			wt[c] = 1.0f;
+		int64_t u, v;
+		memcpy(&u, &x, sizeof u);
+		memcpy(&v, &y, sizeof v);
+		u &= abs;
+		v &= abs;
+		int64_t k = u > v ? u : v;
+		m = k > m ? k : m;
+	}
+	*best = m;
+	return !bad;
+}
+
+HOT static bool horn_field_1(const float *restrict up,
+                             const float *restrict mid,
+                             const float *restrict down, int w, double inv8dx,
+                             double inv8dy, float *restrict p,
+                             float *restrict q, int64_t *best)
+{
+	return horn_field_cells(up, mid, down, w, inv8dx, inv8dy, p, q, NULL, 0,
+	                        best);
+}
+
+HOT static bool horn_field_w(const float *restrict up,
+                             const float *restrict mid,
+                             const float *restrict down, int w, double inv8dx,
+                             double inv8dy, float *restrict p,
+                             float *restrict q, float *restrict wt,
+                             int64_t *best)
+{
+	return horn_field_cells(up, mid, down, w, inv8dx, inv8dy, p, q, wt, 1,
+	                        best);
+}
+
+bool normals_horn_field_row(const float *up, const float *mid,
+                            const float *down, int w, bool top, bool bottom,
+                            bool left, bool right, double inv8dx,
+                            double inv8dy, bool count, float *p, float *q,
+                            float *wt, double *steepest)
+{
+	int64_t best = 0;
+	bool ok = wt ? horn_field_w(up, mid, down, w, inv8dx, inv8dy, p, q, wt,
+	                            &best)
+	             : horn_field_1(up, mid, down, w, inv8dx, inv8dy, p, q, &best);
+	/* the first and the last cell by the general rule, as normals_row() */
+	for (int k = 0; ok && k < (w > 1 ? 2 : 1); k++) {
+		int c = k ? w - 1 : 0;
+		double x, y;
+		cell(up, mid, down, c, w, top || bottom, left, right, inv8dx, inv8dy,
+		     &x, &y);
+		ok = !(x != x || y != y || fabs(x) > NORMALS_STEEPEST ||
+		       fabs(y) > NORMALS_STEEPEST);
+		p[c] = (float)-x;
+		q[c] = (float)-y;
+		if (wt)
+			wt[c] = 1.0f;
+		int64_t u, v;
+		memcpy(&u, &x, sizeof u);
+		memcpy(&v, &y, sizeof v);
+		u &= INT64_MAX;
+		v &= INT64_MAX;
+		best = u > best ? u : best;
+		best = v > best ? v : best;
+	}
+	double d;
+	memcpy(&d, &best, sizeof d);
+	*steepest = count ? d : 0.0;
+	return ok;
+}

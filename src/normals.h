@@ -37,6 +37,17 @@ void normals_bound_slopes(double *zx, double *zy, int w);
 double normals_field_row(const double *zx, const double *zy, int w,
                          bool count, float *p, float *q, float *wt);
 
+/* normals_row() (Horn), normals_bound_slopes() and normals_field_row()
+ * of one row in one pass, the same floats into P, Q, WT and *STEEPEST,
+ * where that is the same: false when a cell's slope is NaN (a nodata
+ * cell or neighbour) or steeper than NORMALS_STEEPEST, and the row is
+ * then to be made the general way (what was written is overwritten). */
+bool normals_horn_field_row(const float *up, const float *mid,
+                            const float *down, int w, bool top, bool bottom,
+                            bool left, bool right, double inv8dx,
+                            double inv8dy, bool count, float *p, float *q,
+                            float *wt, double *steepest);
+
 /* Horn's slopes of one row from three padded rows (UP is north).  TOP and
  * BOTTOM say that UP or DOWN is an extrapolated row, LEFT and RIGHT that
  * the row's first or last cell is on the raster's edge; at the four

@@ -221,13 +221,11 @@ static void fill_rows(const struct region *r, int y, float *up, float *mid,
 	}
 }
 
-/* The slopes of region row Y (Horn's, or Zevenbergen and Thorne's) into
- * s->zx, s->zy (NaN at nodata); rows taken in order reuse the padded rows
- * of the one before. */
-static void slopes_row(const struct region *r, struct slopes *s, int y)
+/* The three padded rows of region row Y into S; rows taken in order
+ * reuse the padded rows of the one before. */
+static void slopes_rows(const struct region *r, struct slopes *s, int y)
 {
 	const struct grid *g = &r->g;
-	const struct render_job *j = r->job;
 	int Y = g->y0 + y, H = g->raster_h;
 	size_t pw = (size_t)g->w + 2;
 	if (s->last == y - 1 && Y < H - 1) {
@@ -242,6 +240,14 @@ static void slopes_row(const struct region *r, struct slopes *s, int y)
 		fill_rows(r, y, s->up, s->mid, s->down, pw);
 	}
 	s->last = y;
+}
+
+/* The slopes of the row slopes_rows() holds, region row Y. */
+static void slopes_of_rows(const struct region *r, struct slopes *s, int y)
+{
+	const struct grid *g = &r->g;
+	const struct render_job *j = r->job;
+	int Y = g->y0 + y, H = g->raster_h;
 	float *up = s->up, *mid = s->mid, *down = s->down;
 	if (j->zt)
 		normals_zt_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
@@ -257,6 +263,39 @@ static void slopes_row(const struct region *r, struct slopes *s, int y)
 		normals_curvature_row(up, mid, down, g->w, Y == 0, Y == H - 1,
 		                      g->x0 == 0, g->x0 + g->w == g->raster_w,
 		                      j->zfactor, j->dx[Y], j->dy[Y], j->zt, s->hl);
+}
+
+/* The slopes of region row Y (Horn's, or Zevenbergen and Thorne's) into
+ * s->zx, s->zy (NaN at nodata); rows taken in order reuse the padded rows
+ * of the one before. */
+static void slopes_row(const struct region *r, struct slopes *s, int y)
+{
+	slopes_rows(r, s, y);
+	slopes_of_rows(r, s, y);
+}
+
+/* Region row Y of the finest field into P, Q (and WT, with holes):
+ * slopes_row() and normals_field_row(), in one pass by
+ * normals_horn_field_row() where the row allows it.  Returns the row's
+ * steepest slope when COUNT, else 0. */
+static double field_row(const struct region *r, struct slopes *s, int y,
+                        bool count, float *p, float *q, float *wt)
+{
+	const struct grid *g = &r->g;
+	const struct render_job *j = r->job;
+	int Y = g->y0 + y, H = g->raster_h;
+	slopes_rows(r, s, y);
+	double st;
+	if (!j->zt && !j->method->curved &&
+	    normals_horn_field_row(s->up, s->mid, s->down, g->w, Y == 0,
+	                           Y == H - 1, g->x0 == 0,
+	                           g->x0 + g->w == g->raster_w,
+	                           j->zfactor / (8.0 * j->dx[Y]),
+	                           j->zfactor / (8.0 * j->dy[Y]), count, p, q, wt,
+	                           &st))
+		return st;
+	slopes_of_rows(r, s, y);
+	return normals_field_row(s->zx, s->zy, g->w, count, p, q, wt);
 }
 
 /* A region of tiling T; with HEIGHTS, its own heights buffer (else it
@@ -341,15 +380,13 @@ static int base_field(struct region *r, struct field *base)
 		for (int y = 0; y < r->g.h; y++) {
 			if (!ok_s)
 				continue;
-			slopes_row(r, &s, y);
 			size_t off = (size_t)y * (size_t)w;
 			/* Rows by a pole, a hundredth as wide as high, are steep by
 			 * their geometry: not counted. */
 			int Y = r->g.y0 + y;
 			bool count = r->job->dx[Y] >= 0.01 * r->job->dy[Y];
-			double m = normals_field_row(s.zx, s.zy, w, count, base->p + off,
-			                             base->q + off,
-			                             base->w ? base->w + off : NULL);
+			double m = field_row(r, &s, y, count, base->p + off, base->q + off,
+			                     base->w ? base->w + off : NULL);
 			steepest = m > steepest ? m : steepest;
 		}
 		if (ok_s)
@@ -398,10 +435,9 @@ static void base_rows_row(void *maker, int y, bool owner, float *p, float *q,
 	const struct base_rows *br = m->br;
 	const struct region *r = br->r;
 	double t0 = timing_now();
-	slopes_row(r, &m->s, y);
 	int Y = r->g.y0 + y;
 	bool count = owner && r->job->dx[Y] >= 0.01 * r->job->dy[Y];
-	double st = normals_field_row(m->s.zx, m->s.zy, r->g.w, count, p, q, wt);
+	double st = field_row(r, &m->s, y, count, p, q, wt);
 	m->steepest = st > m->steepest ? st : m->steepest;
 	if (owner && y >= br->f.y0 && y < br->f.y1) {
 		int fw = br->f.x1 - br->f.x0;

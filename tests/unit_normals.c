@@ -473,6 +473,73 @@ static void case_field_row(void)
 	CASE_END("the finest field's row and its steepest slope, cell by cell");
 }
 
+/* normals_horn_field_row() against the general way (normals_row(),
+ * normals_bound_slopes(), normals_field_row()): bit for bit where it
+ * says it made the row, false on every row whose general way has a
+ * nodata cell or a slope steeper than NORMALS_STEEPEST, and made on
+ * every row without NaN or spike. */
+static void case_horn_field_row(void)
+{
+	CASE_BEGIN();
+	enum { W = 67 };
+	float rows[3][W + 2];
+	double zx[W], zy[W];
+	float p[W], q[W], wt[W], gp[W], gq[W], gw[W];
+	unsigned seed = 12345;
+	int made = 0, refused = 0;
+	for (int trial = 0; trial < 400; trial++) {
+		int w = 1 + trial % W;
+		int kind = trial % 5;   /* 0-2 plain, 3 a NaN, 4 a spike */
+		for (int r = 0; r < 3; r++)
+			for (int c = 0; c < w + 2; c++) {
+				seed = seed * 1103515245u + 12345u;
+				rows[r][c] = (float)((seed >> 8) % 100000) / 7.0f - 5000.0f;
+			}
+		seed = seed * 1103515245u + 12345u;
+		int at = (int)(seed >> 8) % (w + 2), row = (int)(seed >> 4) % 3;
+		if (kind == 3)
+			rows[row][at] = NAN;
+		if (kind == 4)
+			rows[row][at] = 3e38f;
+		bool top = trial % 7 == 0, bottom = trial % 11 == 0,
+		     left = trial % 3 == 0, right = trial % 4 == 0;
+		double ix = (trial % 9 + 1) / 240.0, iy = (trial % 5 + 1) / 180.0;
+		if (kind == 4)
+			ix *= 1e3, iy *= 1e3;
+		double st = -1;
+		bool ok = normals_horn_field_row(rows[0], rows[1], rows[2], w, top,
+		                                 bottom, left, right, ix, iy, true, p,
+		                                 q, wt, &st);
+		normals_row(rows[0], rows[1], rows[2], w, top, bottom, left, right,
+		            ix, iy, zx, zy);
+		bool general_bad = false;
+		for (int x = 0; x < w; x++)
+			general_bad |= isnan(zx[x]) || isnan(zy[x]) ||
+			               fabs(zx[x]) > NORMALS_STEEPEST ||
+			               fabs(zy[x]) > NORMALS_STEEPEST;
+		normals_bound_slopes(zx, zy, w);
+		double gst = normals_field_row(zx, zy, w, true, gp, gq, gw);
+		CHECK(!(ok && general_bad), "trial %d (w %d, kind %d): made a row "
+		      "whose general way has NaN or steep cells", trial, w, kind);
+		CHECK(ok || kind >= 3, "trial %d (w %d): a plain row refused", trial,
+		      w);
+		if (!ok) {
+			refused++;
+			continue;
+		}
+		made++;
+		CHECK(memcmp(&st, &gst, sizeof st) == 0, "trial %d: steepest %.17g, "
+		      "the general way %.17g", trial, st, gst);
+		CHECK(memcmp(p, gp, sizeof(float) * w) == 0 &&
+		      memcmp(q, gq, sizeof(float) * w) == 0 &&
+		      memcmp(wt, gw, sizeof(float) * w) == 0,
+		      "trial %d (w %d): cells differ from the general way", trial, w);
+	}
+	/* both outcomes were exercised: plain rows made, NaN rows refused */
+	CHECK(made >= 200 && refused >= 80, "made %d, refused %d", made, refused);
+	CASE_END("the one-pass finest field row equals the general way, bit for bit");
+}
+
 int main(void)
 {
 	case_zt();
@@ -488,5 +555,6 @@ int main(void)
 	case_single_row_column();
 	case_padding();
 	case_field_row();
+	case_horn_field_row();
 	return unit_exit();
 }
