@@ -309,18 +309,17 @@ double normals_field_row(const double *zx, const double *zy, int w,
 
 /* The inner cells of normals_horn_field_row(): inner(), the bound and
  * field_cells() at once, without inner()'s selects (a NaN neighbour
- * gives a NaN slope here, which BAD reports).  Returns whether every
- * cell was neither NaN nor steeper than NORMALS_STEEPEST, and sets
- * *BEST to the bits of the largest |zx| or |zy| (steepest_row()'s). */
-static inline __attribute__((always_inline)) bool
+ * gives a NaN slope here).  Returns the bits of the largest |zx| or |zy|
+ * (steepest_row()'s), in which a NaN is larger than any number: more
+ * than those of NORMALS_STEEPEST when a cell is NaN or too steep. */
+static inline __attribute__((always_inline)) int64_t
 horn_field_cells(const float *restrict up, const float *restrict mid,
                  const float *restrict down, int w, double inv8dx,
                  double inv8dy, float *restrict p, float *restrict q,
-                 float *restrict wt, int has_w, int64_t *best)
+                 float *restrict wt, int has_w)
 {
 	const int64_t abs = INT64_MAX;
 	int64_t m = 0;
-	int bad = 0;
 	for (int c = 1; c < w - 1; c++) {
 		double e = mid[c + 1];
 		double a = up[c], b = up[c + 1], cc = up[c + 2];
@@ -330,8 +329,6 @@ horn_field_cells(const float *restrict up, const float *restrict mid,
 		double y = ((a + 2 * b + cc) - (g + 2 * h + i)) * inv8dy;
 		x = x + 0 * e;
 		y = y + 0 * e;
-		bad |= (x != x) | (y != y) | (fabs(x) > NORMALS_STEEPEST) |
-		       (fabs(y) > NORMALS_STEEPEST);
 		p[c] = (float)-x;
 		q[c] = (float)-y;
 		if (has_w)
@@ -344,29 +341,26 @@ horn_field_cells(const float *restrict up, const float *restrict mid,
 		int64_t k = u > v ? u : v;
 		m = k > m ? k : m;
 	}
-	*best = m;
-	return !bad;
+	return m;
 }
 
-HOT static bool horn_field_1(const float *restrict up,
-                             const float *restrict mid,
-                             const float *restrict down, int w, double inv8dx,
-                             double inv8dy, float *restrict p,
-                             float *restrict q, int64_t *best)
+HOT static int64_t horn_field_1(const float *restrict up,
+                                const float *restrict mid,
+                                const float *restrict down, int w,
+                                double inv8dx, double inv8dy,
+                                float *restrict p, float *restrict q)
 {
-	return horn_field_cells(up, mid, down, w, inv8dx, inv8dy, p, q, NULL, 0,
-	                        best);
+	return horn_field_cells(up, mid, down, w, inv8dx, inv8dy, p, q, NULL, 0);
 }
 
-HOT static bool horn_field_w(const float *restrict up,
-                             const float *restrict mid,
-                             const float *restrict down, int w, double inv8dx,
-                             double inv8dy, float *restrict p,
-                             float *restrict q, float *restrict wt,
-                             int64_t *best)
+HOT static int64_t horn_field_w(const float *restrict up,
+                                const float *restrict mid,
+                                const float *restrict down, int w,
+                                double inv8dx, double inv8dy,
+                                float *restrict p, float *restrict q,
+                                float *restrict wt)
 {
-	return horn_field_cells(up, mid, down, w, inv8dx, inv8dy, p, q, wt, 1,
-	                        best);
+	return horn_field_cells(up, mid, down, w, inv8dx, inv8dy, p, q, wt, 1);
 }
 
 bool normals_horn_field_row(const float *up, const float *mid,
@@ -375,18 +369,17 @@ bool normals_horn_field_row(const float *up, const float *mid,
                             double inv8dy, bool count, float *p, float *q,
                             float *wt, double *steepest)
 {
-	int64_t best = 0;
-	bool ok = wt ? horn_field_w(up, mid, down, w, inv8dx, inv8dy, p, q, wt,
-	                            &best)
-	             : horn_field_1(up, mid, down, w, inv8dx, inv8dy, p, q, &best);
+	const double steep = NORMALS_STEEPEST;
+	int64_t best, limit;
+	memcpy(&limit, &steep, sizeof limit);
+	best = wt ? horn_field_w(up, mid, down, w, inv8dx, inv8dy, p, q, wt)
+	          : horn_field_1(up, mid, down, w, inv8dx, inv8dy, p, q);
 	/* the first and the last cell by the general rule, as normals_row() */
-	for (int k = 0; ok && k < (w > 1 ? 2 : 1); k++) {
+	for (int k = 0; best <= limit && k < (w > 1 ? 2 : 1); k++) {
 		int c = k ? w - 1 : 0;
 		double x, y;
 		cell(up, mid, down, c, w, top || bottom, left, right, inv8dx, inv8dy,
 		     &x, &y);
-		ok = !(x != x || y != y || fabs(x) > NORMALS_STEEPEST ||
-		       fabs(y) > NORMALS_STEEPEST);
 		p[c] = (float)-x;
 		q[c] = (float)-y;
 		if (wt)
@@ -402,5 +395,5 @@ bool normals_horn_field_row(const float *up, const float *mid,
 	double d;
 	memcpy(&d, &best, sizeof d);
 	*steepest = count ? d : 0.0;
-	return ok;
+	return best <= limit;
 }
