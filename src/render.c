@@ -724,42 +724,57 @@ static int coarse_rows(const struct shading *sh, void *state,
 		shaded[i] = band_shaded(sh, i - 1);
 #pragma omp parallel
 	{
-		float *rows = malloc(sizeof(float) * 6 * (size_t)cw);
+		float *rows = malloc(sizeof(float) * 12 * (size_t)cw);
 		void *reader = sm->rows_open(state, sh->cx, sh->cx + cw);
 		if (!rows || !reader) {
 #pragma omp atomic write
 			failed = 1;
 		}
-		struct field r[2];
-		for (int k = 0; k < 2 && rows && reader; k++)
-			r[k] = (struct field){ rows + (3 * k) * (size_t)cw,
-			                       rows + (3 * k + 1) * (size_t)cw,
-			                       holes ? rows + (3 * k + 2) * (size_t)cw
-			                             : NULL };
-#pragma omp for schedule(dynamic, 64) nowait
-		for (int y = sh->cy; y < sh->cy + sh->ch; y++) {
+		/* r[k][n]: scale i's row y + n, k alternating with i */
+		struct field r[2][2];
+		for (int k = 0; k < 4 && rows && reader; k++)
+			r[k / 2][k % 2] =
+				(struct field){ rows + (3 * k) * (size_t)cw,
+			                    rows + (3 * k + 1) * (size_t)cw,
+			                    holes ? rows + (3 * k + 2) * (size_t)cw : NULL };
+		/* rows in pairs where the method makes two at once (ROW2) */
+		int per = sm->row2 ? 2 : 1, units = (sh->ch + per - 1) / per;
+#pragma omp for schedule(dynamic, 64 / per) nowait
+		for (int u = 0; u < units; u++) {
 			if (!rows || !reader)
 				continue;
-			struct field ni = field_at(prev, fine_off(sh, y));
-			const struct field *a = &ni;
+			int y = sh->cy + u * per;
+			int nr = y + per <= sh->cy + sh->ch ? per : 1;
+			struct field ni[2];
+			const struct field *a[2];
+			for (int n = 0; n < nr; n++) {
+				ni[n] = field_at(prev, fine_off(sh, y + n));
+				a[n] = &ni[n];
+			}
 			double smooth = 0, t0 = timing_now(), t1;
 			for (int i = f; i <= b; i++) {
-				struct field *c = &r[(i - f) & 1];
+				struct field *c = r[(i - f) & 1];
 				t1 = timing_now();
-				sm->row(reader, i, y, c->p, c->q, c->w);
+				if (nr == 2)
+					sm->row2(reader, i, y, c);
+				else
+					sm->row(reader, i, y, c[0].p, c[0].q, c[0].w);
 				smooth += timing_now() - t1;
-				for (int l = 0; l < sh->pl.lights && shaded[i]; l++) {
-					m->detail(a, c, i - 1, 0, cw, light(job, l),
-					          band_dest(sh, l, i - 1, y));
-					band_add(sh, l, i - 1, y);
+				for (int n = 0; n < nr; n++) {
+					for (int l = 0; l < sh->pl.lights && shaded[i]; l++) {
+						m->detail(a[n], &c[n], i - 1, 0, cw, light(job, l),
+						          band_dest(sh, l, i - 1, y + n));
+						band_add(sh, l, i - 1, y + n);
+					}
+					a[n] = &c[n];
 				}
-				a = c;
 			}
-			if (!finish_row(sh, a, y)) {
+			for (int n = 0; n < nr; n++)
+				if (!finish_row(sh, a[n], y + n)) {
 #pragma omp atomic write
-				failed = 1;
-			}
-			/* the row's time: its upsampling, and the rest shading */
+					failed = 1;
+				}
+			/* the rows' time: their upsampling, and the rest shading */
 			timing_add(TIMING_SHADE, t0 + smooth);
 			timing_add_seconds(TIMING_SMOOTH, smooth);
 		}

@@ -140,6 +140,9 @@ struct smooth_method {
 	            const struct rect *need);
 	void *(*rows_open)(const void *state, int x0, int x1);
 	void (*row)(void *reader, int i, int y, float *p, float *q, float *w);
+	/* Optional: ROW of rows Y and Y + 1 at once, into OUT[0] and OUT[1]
+	 * (their W NULL without the weight channel), the same floats. */
+	void (*row2)(void *reader, int i, int y, const struct field out[2]);
 	void (*rows_close)(void *reader);
 	/* Relative cost of one scale, for progress. */
 	double (*cost)(double sigma);

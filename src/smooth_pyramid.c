@@ -600,6 +600,20 @@ HOT static void upsample_y(const float *g, const float *restrict r0,
 		o[x] = g[0] * r0[x] + g[1] * r1[x] + g[2] * r2[x] + g[3] * r3[x];
 }
 
+/* upsample_y() of two rows that read the same level rows R0..R3, with
+ * weights G0 and G1, into O0 and O1: each level row loaded once. */
+HOT static void upsample_y2(const float *g0, const float *g1,
+                            const float *restrict r0, const float *restrict r1,
+                            const float *restrict r2, const float *restrict r3,
+                            int n, float *restrict o0, float *restrict o1)
+{
+	for (int x = 0; x < n; x++) {
+		float a = r0[x], b = r1[x], c = r2[x], d = r3[x];
+		o0[x] = g0[0] * a + g0[1] * b + g0[2] * c + g0[3] * d;
+		o1[x] = g1[0] * a + g1[1] * b + g1[2] * c + g1[3] * d;
+	}
+}
+
 /* The level row (k - 1 of upsample_y) and the weights of region row Y. */
 static int upsample_at(const struct pyramid *s, int L, int y,
                        const float **g)
@@ -873,31 +887,66 @@ static void *pyramid_rows_open(const void *state, int x0, int x1)
 	return r;
 }
 
+/* The level rows K .. K + 3 of kept scale I's channel C upsampled along
+ * x, from the reader's ring (made there when missing), into ROWS. */
+static void ring_rows(struct pyramid_rows *r, int i, int c, int k,
+                      const float *rows[4])
+{
+	const struct pyramid *s = r->s;
+	int L = s->kept[i].level, n = r->n;
+	for (int t = 0; t < 4; t++) {
+		int j = k + t, slot = j & 3;
+		float *dst = r->ring[i][c] + (size_t)slot * n;
+		if (r->tag[i][c][slot] != j) {
+			upsample_x(s, s->kept[i].c[c] +
+			                  (size_t)(j - s->kept[i].y0) * s->kept[i].w,
+			           s->kept[i].x0, L, r->x0, r->x0 + n, dst);
+			r->tag[i][c][slot] = j;
+		}
+		rows[t] = dst;
+	}
+}
+
 static void pyramid_row(void *reader, int i, int y, float *p, float *q,
                         float *w)
 {
 	struct pyramid_rows *r = reader;
 	const struct pyramid *s = r->s;
-	int L = s->kept[i].level, n = r->n;
 	const float *g;
-	int k = upsample_at(s, L, y, &g);
+	int k = upsample_at(s, s->kept[i].level, y, &g);
 	float *out[3] = { p, q, w };
 	for (int c = 0; c < 3; c++) {
 		if (!out[c] || !s->kept[i].c[c])
 			continue;
 		const float *rows[4];
-		for (int t = 0; t < 4; t++) {
-			int j = k + t, slot = j & 3;
-			float *dst = r->ring[i][c] + (size_t)slot * n;
-			if (r->tag[i][c][slot] != j) {
-				upsample_x(s, s->kept[i].c[c] +
-				                  (size_t)(j - s->kept[i].y0) * s->kept[i].w,
-				           s->kept[i].x0, L, r->x0, r->x0 + n, dst);
-				r->tag[i][c][slot] = j;
-			}
-			rows[t] = dst;
-		}
-		upsample_y(g, rows[0], rows[1], rows[2], rows[3], n, out[c]);
+		ring_rows(r, i, c, k, rows);
+		upsample_y(g, rows[0], rows[1], rows[2], rows[3], r->n, out[c]);
+	}
+}
+
+/* Rows Y and Y + 1: where both read the same level rows (at level 1
+ * and up, all but one row in 2^L), upsample_y2(); else one at a time. */
+static void pyramid_row2(void *reader, int i, int y, const struct field out[2])
+{
+	struct pyramid_rows *r = reader;
+	const struct pyramid *s = r->s;
+	int L = s->kept[i].level;
+	const float *g0, *g1;
+	int k = upsample_at(s, L, y, &g0);
+	if (upsample_at(s, L, y + 1, &g1) != k) {
+		pyramid_row(reader, i, y, out[0].p, out[0].q, out[0].w);
+		pyramid_row(reader, i, y + 1, out[1].p, out[1].q, out[1].w);
+		return;
+	}
+	float *o0[3] = { out[0].p, out[0].q, out[0].w },
+	      *o1[3] = { out[1].p, out[1].q, out[1].w };
+	for (int c = 0; c < 3; c++) {
+		if (!o0[c] || !s->kept[i].c[c])
+			continue;
+		const float *rows[4];
+		ring_rows(r, i, c, k, rows);
+		upsample_y2(g0, g1, rows[0], rows[1], rows[2], rows[3], r->n, o0[c],
+		            o1[c]);
 	}
 }
 
@@ -1027,5 +1076,6 @@ const struct smooth_method smooth_pyramid = {
 	.keep = pyramid_keep,
 	.rows_open = pyramid_rows_open,
 	.row = pyramid_row,
+	.row2 = pyramid_row2,
 	.rows_close = pyramid_rows_close,
 };
