@@ -176,8 +176,11 @@ static void x_pass_row(const struct convolver *cv, const float *in,
  * once, and the y pass reads the ring while it is in cache; no
  * raster-sized scratch is needed.  Runs of at most RUN_MAX rows, fewer
  * where that leaves too few items to share among the threads (the floats
- * are the same either way). */
-#define RUN_MAX 256
+ * are the same either way).  128 rather than 256: the rows a run makes
+ * are still in cache when rows_done shades them (b = 9 on 8192^2 with 2
+ * threads, best and median of 6 runs: 1.92 and 2.09 s against 2.21 and
+ * 2.33 s; b = 13, of 5: 2.83 and 3.04 s against 2.90 and 3.24 s). */
+#define RUN_MAX 128
 #define RUN_MIN 32
 
 /* The floats from one ring row to the next, at least NW: an odd number of
