@@ -307,18 +307,31 @@ double normals_field_row(const double *zx, const double *zy, int w,
 	return count ? steepest_row(zx, zy, w) : 0.0;
 }
 
+/* The bits of the larger of |X| and |Y|: those of doubles >= 0 order as
+ * integers do (steepest_row()'s), and a NaN's are larger than any
+ * number's. */
+static inline __attribute__((always_inline)) int64_t slope_bits(double x,
+                                                                double y)
+{
+	int64_t u, v;
+	memcpy(&u, &x, sizeof u);
+	memcpy(&v, &y, sizeof v);
+	u &= INT64_MAX;
+	v &= INT64_MAX;
+	return u > v ? u : v;
+}
+
 /* The inner cells of normals_horn_field_row(): inner(), the bound and
  * field_cells() at once, without inner()'s selects (a NaN neighbour
- * gives a NaN slope here).  Returns the bits of the largest |zx| or |zy|
- * (steepest_row()'s), in which a NaN is larger than any number: more
- * than those of NORMALS_STEEPEST when a cell is NaN or too steep. */
+ * gives a NaN slope here).  Returns the largest slope_bits() of the
+ * cells: more than those of NORMALS_STEEPEST when a cell is NaN or too
+ * steep. */
 static inline __attribute__((always_inline)) int64_t
 horn_field_cells(const float *restrict up, const float *restrict mid,
                  const float *restrict down, int w, double inv8dx,
                  double inv8dy, float *restrict p, float *restrict q,
                  float *restrict wt, int has_w)
 {
-	const int64_t abs = INT64_MAX;
 	int64_t m = 0;
 	for (int c = 1; c < w - 1; c++) {
 		double e = mid[c + 1];
@@ -333,12 +346,7 @@ horn_field_cells(const float *restrict up, const float *restrict mid,
 		q[c] = (float)-y;
 		if (has_w)
 			wt[c] = 1.0f;
-		int64_t u, v;
-		memcpy(&u, &x, sizeof u);
-		memcpy(&v, &y, sizeof v);
-		u &= abs;
-		v &= abs;
-		int64_t k = u > v ? u : v;
+		int64_t k = slope_bits(x, y);
 		m = k > m ? k : m;
 	}
 	return m;
@@ -384,13 +392,8 @@ bool normals_horn_field_row(const float *up, const float *mid,
 		q[c] = (float)-y;
 		if (wt)
 			wt[c] = 1.0f;
-		int64_t u, v;
-		memcpy(&u, &x, sizeof u);
-		memcpy(&v, &y, sizeof v);
-		u &= INT64_MAX;
-		v &= INT64_MAX;
-		best = u > best ? u : best;
-		best = v > best ? v : best;
+		int64_t k = slope_bits(x, y);
+		best = k > best ? k : best;
 	}
 	double d;
 	memcpy(&d, &best, sizeof d);

@@ -100,18 +100,19 @@ detail_row(const float *restrict p0, const float *restrict q0,
 	            lz = (float)prm->l[2], a = (float)prm->a,
 	            eps2 = (float)(prm->eps * prm->eps);
 	const float k = (float)prm->k[0];
+	float inv[DETAIL_BLOCK] __attribute__((aligned(64)));
 	float num[DETAIL_BLOCK] __attribute__((aligned(64)));
 	float den2[DETAIL_BLOCK] __attribute__((aligned(64)));
 	for (int x0 = 0; x0 < n; x0 += DETAIL_BLOCK) {
 		int m = n - x0 < DETAIL_BLOCK ? n - x0 : DETAIL_BLOCK;
 		for (int j = 0; j < m; j++) {
 			int x = x0 + j;
-			num[j] = detail_inverse(p1[x], q1[x], has_w ? w1[x] : 1.0f);
+			inv[j] = detail_inverse(p1[x], q1[x], has_w ? w1[x] : 1.0f);
 		}
 		for (int j = 0; j < m; j++) {
 			int x = x0 + j;
 			float az0 = has_w ? w0[x] : 1.0f, az1 = has_w ? w1[x] : 1.0f;
-			detail_terms(p0[x], q0[x], az0, p1[x], q1[x], az1, num[j], lx,
+			detail_terms(p0[x], q0[x], az0, p1[x], q1[x], az1, inv[j], lx,
 			             ly, lz, a, eps2, &num[j], &den2[j]);
 		}
 		for (int j = 0; j < m; j++)
