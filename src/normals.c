@@ -400,3 +400,49 @@ bool normals_horn_field_row(const float *up, const float *mid,
 	*steepest = count ? d : 0.0;
 	return best <= limit;
 }
+
+/* The inner cells of normals_horn_row(): inner() without its selects (a
+ * NaN neighbour gives a NaN slope here), the same arithmetic; returns the
+ * largest slope_bits() of the cells. */
+HOT static int64_t horn_plain(const float *restrict up,
+                              const float *restrict mid,
+                              const float *restrict down, int w,
+                              double inv8dx, double inv8dy,
+                              double *restrict zx, double *restrict zy)
+{
+	int64_t m = 0;
+	for (int c = 1; c < w - 1; c++) {
+		double e = mid[c + 1];
+		double a = up[c], b = up[c + 1], cc = up[c + 2];
+		double d = mid[c], f = mid[c + 2];
+		double g = down[c], h = down[c + 1], i = down[c + 2];
+		double x = ((cc + 2 * f + i) - (a + 2 * d + g)) * inv8dx;
+		double y = ((a + 2 * b + cc) - (g + 2 * h + i)) * inv8dy;
+		x = x + 0 * e;
+		y = y + 0 * e;
+		zx[c] = x;
+		zy[c] = y;
+		int64_t k = slope_bits(x, y);
+		m = k > m ? k : m;
+	}
+	return m;
+}
+
+bool normals_horn_row(const float *up, const float *mid, const float *down,
+                      int w, bool top, bool bottom, bool left, bool right,
+                      double inv8dx, double inv8dy, double *zx, double *zy)
+{
+	const double steep = NORMALS_STEEPEST;
+	int64_t best, limit;
+	memcpy(&limit, &steep, sizeof limit);
+	best = horn_plain(up, mid, down, w, inv8dx, inv8dy, zx, zy);
+	/* the first and the last cell by the general rule, as normals_row() */
+	for (int k = 0; best <= limit && k < (w > 1 ? 2 : 1); k++) {
+		int c = k ? w - 1 : 0;
+		cell(up, mid, down, c, w, top || bottom, left, right, inv8dx, inv8dy,
+		     &zx[c], &zy[c]);
+		int64_t bits = slope_bits(zx[c], zy[c]);
+		best = bits > best ? bits : best;
+	}
+	return best <= limit;
+}

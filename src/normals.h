@@ -48,6 +48,15 @@ bool normals_horn_field_row(const float *up, const float *mid,
                             double inv8dy, bool count, float *p, float *q,
                             float *wt, double *steepest);
 
+/* normals_row() and normals_bound_slopes() of one row in one pass, the
+ * same doubles into ZX, ZY where that is the same: false when a cell's
+ * slope is NaN (a nodata cell or neighbour) or steeper than
+ * NORMALS_STEEPEST, and the row is then to be made the general way (what
+ * was written is overwritten). */
+bool normals_horn_row(const float *up, const float *mid, const float *down,
+                      int w, bool top, bool bottom, bool left, bool right,
+                      double inv8dx, double inv8dy, double *zx, double *zy);
+
 /* Horn's slopes of one row from three padded rows (UP is north).  TOP and
  * BOTTOM say that UP or DOWN is an extrapolated row, LEFT and RIGHT that
  * the row's first or last cell is on the raster's edge; at the four

@@ -10,6 +10,9 @@
  * band of whole window rows, which goes to the sink in order. */
 #include <math.h>
 #include <pthread.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <stdlib.h>
 #include <string.h>
 
@@ -38,6 +41,8 @@ struct region {
 };
 
 static void heights_done(struct region *r);
+static bool prefetch_queued(const struct prefetch *p);
+static void prefetch_run(struct prefetch *p);
 
 /* Where each plane of render_planes() is. */
 struct planes {
@@ -242,27 +247,34 @@ static void slopes_rows(const struct region *r, struct slopes *s, int y)
 	s->last = y;
 }
 
-/* The slopes of the row slopes_rows() holds, region row Y. */
-static void slopes_of_rows(const struct region *r, struct slopes *s, int y)
+/* The slopes of the row slopes_rows() holds, region row Y; Horn's in
+ * one pass by normals_horn_row() first when PLAIN. */
+static void slopes_of_rows(const struct region *r, struct slopes *s, int y,
+                           bool plain)
 {
 	const struct grid *g = &r->g;
 	const struct render_job *j = r->job;
 	int Y = g->y0 + y, H = g->raster_h;
 	float *up = s->up, *mid = s->mid, *down = s->down;
-	if (j->zt)
-		normals_zt_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
-		               g->x0 + g->w == g->raster_w,
+	double ix = j->zfactor / (8.0 * j->dx[Y]),
+	       iy = j->zfactor / (8.0 * j->dy[Y]);
+	bool left = g->x0 == 0, right = g->x0 + g->w == g->raster_w;
+	if (j->zt) {
+		normals_zt_row(up, mid, down, g->w, Y == 0, Y == H - 1, left, right,
 		               j->zfactor / (2.0 * j->dx[Y]),
 		               j->zfactor / (2.0 * j->dy[Y]), s->zx, s->zy);
-	else
-		normals_row(up, mid, down, g->w, Y == 0, Y == H - 1, g->x0 == 0,
-		            g->x0 + g->w == g->raster_w, j->zfactor / (8.0 * j->dx[Y]),
-		            j->zfactor / (8.0 * j->dy[Y]), s->zx, s->zy);
-	normals_bound_slopes(s->zx, s->zy, g->w);
+		normals_bound_slopes(s->zx, s->zy, g->w);
+	} else if (!plain || !normals_horn_row(up, mid, down, g->w, Y == 0,
+	                                       Y == H - 1, left, right, ix, iy,
+	                                       s->zx, s->zy)) {
+		normals_row(up, mid, down, g->w, Y == 0, Y == H - 1, left, right, ix,
+		            iy, s->zx, s->zy);
+		normals_bound_slopes(s->zx, s->zy, g->w);
+	}
 	if (j->method->curved)
-		normals_curvature_row(up, mid, down, g->w, Y == 0, Y == H - 1,
-		                      g->x0 == 0, g->x0 + g->w == g->raster_w,
-		                      j->zfactor, j->dx[Y], j->dy[Y], j->zt, s->hl);
+		normals_curvature_row(up, mid, down, g->w, Y == 0, Y == H - 1, left,
+		                      right, j->zfactor, j->dx[Y], j->dy[Y], j->zt,
+		                      s->hl);
 }
 
 /* The slopes of region row Y (Horn's, or Zevenbergen and Thorne's) into
@@ -271,7 +283,7 @@ static void slopes_of_rows(const struct region *r, struct slopes *s, int y)
 static void slopes_row(const struct region *r, struct slopes *s, int y)
 {
 	slopes_rows(r, s, y);
-	slopes_of_rows(r, s, y);
+	slopes_of_rows(r, s, y, true);
 }
 
 /* Region row Y of the finest field into P, Q (and WT, with holes):
@@ -294,7 +306,7 @@ static double field_row(const struct region *r, struct slopes *s, int y,
 	                           j->zfactor / (8.0 * j->dy[Y]), count, p, q, wt,
 	                           &st))
 		return st;
-	slopes_of_rows(r, s, y);
+	slopes_of_rows(r, s, y, false);
 	return normals_field_row(s->zx, s->zy, g->w, count, p, q, wt);
 }
 
@@ -319,46 +331,91 @@ static void region_close(struct region *r)
 	mem_release(r->hz);
 }
 
-/* Single-scale methods: every core cell from its own 3x3 window. */
+/* Core row Y of a single-scale method into O (its planes BPLANE
+ * apart), from region row CY + Y. */
+static void single_row(const struct region *r, struct slopes *s, int cx,
+                       int cy, int cw, int y, float *o, size_t bplane)
+{
+	const struct render_job *j = r->job;
+	struct planes pl = planes_of(j);
+	double t0 = timing_now();
+	slopes_row(r, s, cy + y);
+	timing_add(TIMING_GRADIENT, t0);
+	t0 = timing_now();
+	for (int l = 0; l < pl.lights; l++, o += bplane) {
+		const struct shade_params *sp = light(j, l);
+		if (j->method->pixel_row) {
+			j->method->pixel_row(s->zx + cx, s->zy + cx, cw, sp, o);
+			continue;
+		}
+		for (int x = 0; x < cw; x++) {
+			double zx = s->zx[cx + x], zy = s->zy[cx + x];
+			o[x] = isnan(zx) ? NAN
+			       : j->method->curved
+			       ? (float)j->method->curved(s->hl[cx + x], sp)
+			       : (float)j->method->pixel(zx, zy, sp);
+		}
+	}
+	timing_add(TIMING_SHADE, t0);
+}
+
+/* Single-scale methods: every core cell from its own 3x3 window, rows in
+ * parallel, each thread with its own scratch (a row is the same floats
+ * on any thread).  Progress is reported by the team's first thread, the
+ * caller's, which also has the error record. */
 static int region_single(struct region *r, int cx, int cy, int cw, int ch,
                          float *band, size_t bstride, size_t bplane,
                          struct progress *pr)
 {
 	const struct render_job *j = r->job;
 	struct planes pl = planes_of(j);
-	struct slopes s;
-	if (slopes_open(&s, r->g.w) < 0)
-		return -1;
+	int failed = 0, stop = 0, done = 0;
+	struct prefetch *io = r->next && prefetch_queued(r->next) ? r->next : NULL;
 	if (pl.z >= 0)
 		copy_heights(r, cx, cy, cw, ch, band + pl.z * bplane, bstride);
-	for (int y = 0; y < ch; y++) {
-		double t0 = timing_now();
-		slopes_row(r, &s, cy + y);
-		timing_add(TIMING_GRADIENT, t0);
-		t0 = timing_now();
-		for (int l = 0; l < pl.lights; l++) {
-			float *o = band + l * bplane + (size_t)y * bstride;
-			const struct shade_params *sp = light(j, l);
-			if (j->method->pixel_row) {
-				j->method->pixel_row(s.zx + cx, s.zy + cx, cw, sp, o);
+#pragma omp parallel
+	{
+		if (io) {
+			/* the next tile's read (and the last one's write) */
+#pragma omp single nowait
+			prefetch_run(io);
+		}
+		struct slopes s;
+		bool ok = slopes_open(&s, r->g.w) == 0, first = true;
+		int next = 256;
+#ifdef _OPENMP
+		first = omp_get_thread_num() == 0;
+#endif
+		if (!ok) {
+#pragma omp atomic write
+			failed = 1;
+		}
+#pragma omp for schedule(dynamic, 16) nowait
+		for (int y = 0; y < ch; y++) {
+			int quit;
+#pragma omp atomic read
+			quit = stop;
+			if (!ok || quit)
 				continue;
-			}
-			for (int x = 0; x < cw; x++) {
-				double zx = s.zx[cx + x], zy = s.zy[cx + x];
-				o[x] = isnan(zx) ? NAN
-				       : j->method->curved
-				       ? (float)j->method->curved(s.hl[cx + x], sp)
-				       : (float)j->method->pixel(zx, zy, sp);
+			single_row(r, &s, cx, cy, cw, y, band + (size_t)y * bstride,
+			           bplane);
+			int n;
+#pragma omp atomic capture
+			n = ++done;
+			if (first && n >= next) {
+				next = n + 256;
+				if (report(pr, (double)n / ch) < 0) {
+#pragma omp atomic write
+					stop = 1;
+				}
 			}
 		}
-		timing_add(TIMING_SHADE, t0);
-		if ((y % 256 == 255) && report(pr, (y + 1.0) / ch) < 0) {
+		if (ok)
 			slopes_close(&s);
-			return -1;
-		}
 	}
-	slopes_close(&s);
-	return 0;
+	if (failed && !stop)
+		error_set("out of memory");
+	return failed || stop ? -1 : 0;
 }
 
 /* The finest field m_0 = (-w zx, -w zy, w) of the region, rows in
@@ -1047,8 +1104,10 @@ cleanup:
 static double bytes_per_px(const struct render_job *job)
 {
 	/* heights (and the next tile's, read meanwhile), and the tile's core
-	 * buffers (at most the region) */
-	double common = 8.0 + (job->block_sink ? 4.0 * planes_of(job).n +
+	 * buffers (at most the region; two for single-scale methods, which
+	 * write the one before behind the render) */
+	double bands = job->method->multiscale ? 1.0 : 2.0;
+	double common = 8.0 + (job->block_sink ? 4.0 * planes_of(job).n * bands +
 	                                         job->tile_bytes : 0.0);
 	if (!job->method->multiscale)
 		return common;
@@ -1110,29 +1169,87 @@ void render_plan(const struct render_job *job, struct tiles *t)
 	           job->block_sink ? job->align_h : 0, t);
 }
 
-/* The heights of the next tile's region, read on a thread of their own
- * while a tile renders: the only reads of the input then, so its GDAL
- * handle is used by one thread at a time. */
+/* A tile's core planes for the job's block sink: written behind the
+ * render by single-scale methods, before the next read and by the same
+ * thread, so that the input and the output are still used by one thread
+ * at a time. */
+struct tile_write {
+	const struct render_job *job;
+	void *data;
+	int x, y, w, h;
+	const float *band;
+	size_t stride, plane;
+	int rc;
+};
+
+/* The heights of the next tile's region, read while a tile renders, on a
+ * thread of their own or (single-scale methods on more than one thread)
+ * by a thread of the render's team: the only reads of the input then, so
+ * its GDAL handle is used by one thread at a time. */
 struct prefetch {
 	struct region r;       /* the next region: its grid, its own heights */
 	pthread_t thread;
 	bool running, joined;      /* a read started; it finished, unclaimed */
+	bool read;                 /* whether this start reads */
+	bool queued;               /* to run in the next single-scale region's
+	                            * team (region_single), not on a thread */
 	int rc;
+	struct tile_write w;       /* written before the read, when w.band */
 };
+
+static int tile_write_run(struct tile_write *t)
+{
+	double t0 = timing_now();
+	t->rc = t->job->block_sink(t->data, t->x, t->y, t->w, t->h, t->band,
+	                           t->stride, t->plane);
+	timing_add(TIMING_WRITE, t0);
+	return t->rc;
+}
 
 static void *prefetch_main(void *arg)
 {
 	struct prefetch *p = arg;
-	p->rc = region_read(&p->r);
+	if (p->w.band)
+		tile_write_run(&p->w);
+	if (p->read)
+		p->rc = region_read(&p->r);
 	return NULL;
 }
 
-/* Start reading the region at (X0, Y0) into P. */
+/* Start reading the region at (X0, Y0) into P, after P's write if it
+ * has one. */
 static void prefetch_start(struct prefetch *p, int x0, int y0)
 {
 	p->r.g.x0 = x0;
 	p->r.g.y0 = y0;
+	p->read = true;
+	p->w.rc = 1;
 	p->running = pthread_create(&p->thread, NULL, prefetch_main, p) == 0;
+}
+
+/* prefetch_start() for the team of the region that renders next: one of
+ * its threads makes the write and the read while the others render (no
+ * thread more than the team, none spinning meanwhile). */
+static void prefetch_queue(struct prefetch *p, int x0, int y0)
+{
+	p->r.g.x0 = x0;
+	p->r.g.y0 = y0;
+	p->read = true;
+	p->w.rc = 1;
+	p->queued = true;
+}
+
+static bool prefetch_queued(const struct prefetch *p)
+{
+	return p->queued;
+}
+
+/* P's queued write and read, made on this thread. */
+static void prefetch_run(struct prefetch *p)
+{
+	prefetch_main(p);
+	p->queued = false;
+	p->joined = true;
 }
 
 static void heights_done(struct region *r)
@@ -1148,11 +1265,25 @@ static void heights_done(struct region *r)
  * dataset's blocks (the output's) on its thread. */
 static void prefetch_join(struct prefetch *p)
 {
+	if (p->queued)             /* not run by a team: run here */
+		prefetch_run(p);
 	if (!p->running)
 		return;
 	pthread_join(p->thread, NULL);
 	p->running = false;
 	p->joined = true;
+}
+
+/* P's write, if it has one, done: made here when its thread did not make
+ * it or it failed there (the message is then this thread's). */
+static int prefetch_written(struct prefetch *p)
+{
+	prefetch_join(p);
+	if (!p->w.band)
+		return 0;
+	int rc = p->w.rc == 0 ? 0 : tile_write_run(&p->w);
+	p->w.band = NULL;
+	return rc;
 }
 
 /* Wait for P; whether it read the region at (X0, Y0) (else, or on a read
@@ -1192,7 +1323,20 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	 * heights to the end; into the same buffer for multiscale ones, once
 	 * their finest field is made (heights_done()). */
 	bool share = j.method->multiscale, ahead = t.nx * t.ny > 1;
-	if (!band || region_open(&r, &j, &t, j.holes, true) < 0 ||
+	/* Single-scale methods write each tile while the next renders, with
+	 * the read ahead, from a second band (tile_write). */
+	bool behind = !share && ahead && j.block_sink;
+	/* With more than one thread, the team that renders a tile also reads
+	 * the next one (and writes the one before). */
+	bool in_team = false;
+#ifdef _OPENMP
+	in_team = !share && omp_get_max_threads() > 1;
+#endif
+	float *back = behind ? mem_alloc(sizeof(float) * bplane * planes_of(&j).n)
+	                     : NULL;
+	struct tile_write pending = { 0 };
+	if (!band || (behind && !back) ||
+	    region_open(&r, &j, &t, j.holes, true) < 0 ||
 	    (ahead && region_open(&pf.r, &j, &t, j.holes, !share) < 0))
 		goto cleanup;
 	struct progress pr = { progress, progress_data, 0, (double)t.nx * t.ny,
@@ -1219,19 +1363,33 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 			} else if (region_read(&r) < 0) {
 				goto cleanup;
 			}
+			if (prefetch_written(&pf) < 0)
+				goto cleanup;
 			/* The next tile's heights, while this one renders. */
 			int next = tx + 1 < t.nx ? 0 : 1, nx0 = next ? wx : cx0 + t.tw;
 			int rx0 = tiles_region_start(nx0, t.rw, t.halo, j.w),
 			    ry0 = tiles_region_start(cy0 + next * t.th, t.rh, t.halo, j.h);
 			r.next = NULL;
-			if (ahead && (tx + 1 < t.nx || ty + 1 < t.ny)) {
+			bool more = tx + 1 < t.nx || ty + 1 < t.ny;
+			if (ahead && more) {
 				if (share) {
 					r.next = &pf;
 					r.next_x0 = rx0;
 					r.next_y0 = ry0;
 				} else {
-					prefetch_start(&pf, rx0, ry0);
+					pf.w = pending;     /* the tile before, if behind */
+					pending.band = NULL;
+					if (in_team) {
+						r.next = &pf;
+						prefetch_queue(&pf, rx0, ry0);
+					} else {
+						prefetch_start(&pf, rx0, ry0);
+					}
 				}
+			} else if (pending.band) {  /* the last tile: nothing to read */
+				if (tile_write_run(&pending) < 0)
+					goto cleanup;
+				pending.band = NULL;
 			}
 			float *dst = j.block_sink ? band : band + (cx0 - wx);
 			int c = j.method->multiscale
@@ -1247,12 +1405,20 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 					*job->steepest = r.steepest;
 				goto cleanup;
 			}
-			prefetch_join(&pf);
-			double t0 = timing_now();
-			if (j.block_sink && j.block_sink(data, cx0 - wx, cy0 - wy, cw, ch,
-			                                 band, bw, bplane) < 0)
-				goto cleanup;
-			timing_add(TIMING_WRITE, t0);
+			if (behind) {
+				pending = (struct tile_write){ &j, data, cx0 - wx, cy0 - wy,
+				                               cw, ch, band, bw, bplane, 1 };
+				float *b = band;
+				band = back;
+				back = b;
+			} else {
+				prefetch_join(&pf);
+				double t0 = timing_now();
+				if (j.block_sink && j.block_sink(data, cx0 - wx, cy0 - wy, cw,
+				                                 ch, band, bw, bplane) < 0)
+					goto cleanup;
+				timing_add(TIMING_WRITE, t0);
+			}
 			pr.tile++;
 			if (report(&pr, 0) < 0)
 				goto cleanup;
@@ -1263,6 +1429,9 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 				goto cleanup;
 		timing_add(TIMING_WRITE, t0);
 	}
+	if (prefetch_written(&pf) < 0 ||
+	    (pending.band && tile_write_run(&pending) < 0))
+		goto cleanup;
 	rc = 0;
 	if (job->steepest)
 		*job->steepest = r.steepest;
@@ -1272,6 +1441,7 @@ cleanup:
 		region_close(&pf.r);
 	region_close(&r);
 	mem_release(band);
+	mem_release(back);
 	mem_drain();
 	return rc;
 }

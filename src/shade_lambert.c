@@ -18,40 +18,51 @@ static double lambert_pixel(double zx, double zy, const struct shade_params *p)
 #define HOT
 #endif
 
-/* lambert_pixel for a row, in blocks: the first pass is shade_gdaldem_c's
+/* Whether the Byte that gdaldem gives V (as the float VF) is not the one
+ * that c encodes to. */
+static inline int lambert_misses(float vf, float c)
+{
+	int b = vf < 1.5f ? 1 : vf >= 254.5f ? 255 : (int)(vf + 0.5f);
+	int got = 1 + (int)(254.0f * c + 0.5f);
+	return got != b;
+}
+
+/* lambert_pixel for a row, in blocks: the first loop is shade_gdaldem_c's
  * first guess, branch-free so that it vectorises, with the same double
- * operations in the same order (so the same floats); the cells whose
- * guess encodes to another Byte than gdaldem's (V within about 1e-5 of a
- * half level, a few a row) are made again by lambert_pixel itself.
- * fmax(0, d) is d > 0 ? d : 0 here: both give 0 for NaN (a slope of inf)
- * and 1 + 254 * 0 either way for -0. */
+ * operations in the same order (so the same floats); the second finds
+ * whether a cell's guess encodes to another Byte than gdaldem's (V within
+ * about 1e-5 of a half level, a few a row), and the third makes those
+ * again by lambert_pixel itself.  Three loops of one type each, so that
+ * each vectorises without spilling.  fmax(0, d) is d > 0 ? d : 0 here:
+ * both give 0 for NaN (a slope of inf) and 1 + 254 * 0 either way for
+ * -0.  So V >= 1 and T = (V - 1) / 254 >= +0: shade_gdaldem_c's clamp
+ * of T below 0 never applies, and its clamp above 1 and the nodata
+ * select are taken in double, before the one conversion (converting
+ * the double NaN gives the float NAN's bits). */
 HOT static void lambert_row(const double *zx, const double *zy, int w,
                             const struct shade_params *p, float *out)
 {
 	const double l0 = p->l[0], l1 = p->l[1], l2 = p->l[2];
 	enum { BLOCK = 256 };
-	uint8_t redo[BLOCK];
+	float vf[BLOCK];
 	for (int x0 = 0; x0 < w; x0 += BLOCK) {
 		int n = w - x0 < BLOCK ? w - x0 : BLOCK;
 		const double *ax = zx + x0, *ay = zy + x0;
 		float *o = out + x0;
-		int any = 0;
 		for (int x = 0; x < n; x++) {
 			double gx = ax[x], gy = ay[x];
 			double d = (l2 - gx * l0 - gy * l1) / sqrt(1.0 + gx * gx + gy * gy);
 			double v = 1.0 + 254.0 * (d > 0.0 ? d : 0.0);
-			float vf = (float)v;
-			int b = vf < 1.5f ? 1 : vf >= 254.5f ? 255 : (int)(vf + 0.5f);
+			vf[x] = (float)v;
 			double t = (v - 1.0) / 254.0;
-			float c = (float)(t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t);
-			int got = 1 + (int)(254.0f * c + 0.5f);
-			int nodata = gx != gx;
-			redo[x] = (uint8_t)(got != b && !nodata);
-			any |= got != b && !nodata;
-			o[x] = nodata ? NAN : c;
+			double c = t > 1.0 ? 1.0 : t;
+			o[x] = (float)(gx != gx ? NAN : c);
 		}
+		int any = 0;
+		for (int x = 0; x < n; x++)
+			any |= lambert_misses(vf[x], o[x]) & (o[x] == o[x]);
 		for (int x = 0; any && x < n; x++)
-			if (redo[x])
+			if (o[x] == o[x] && lambert_misses(vf[x], o[x]))
 				o[x] = (float)lambert_pixel(ax[x], ay[x], p);
 	}
 }

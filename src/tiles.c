@@ -50,7 +50,7 @@ static double redundancy(const struct tiles *t, int ww, int wh)
 static double cost(const struct tiles *t, int ww, int wh, double sec_per_px)
 {
 	return redundancy(t, ww, wh) * (double)ww * wh * sec_per_px +
-	       t->peak / (1024.0 * 1024.0) * 2e-3;
+	       t->peak / (1024.0 * 1024.0) * 2e-3 + t->nx * t->ny * 1e-3;
 }
 
 /* Core length for N cores of a window of length W: balanced, then

@@ -3,9 +3,10 @@
 # runs under ThreadSanitizer): many tiles with the read-ahead thread on 2
 # threads, against one tile on 1 thread, into every output format
 # (tiled and striped GeoTIFF, DEFLATE, COG plain and DEFLATE, PNG, EXR,
-# AAIGrid, standard output), averaged down, streamed (-m lambert), with
-# layers, a 2-D colour map and attention, and the fall-back to exact at a
-# spike in a late tile.
+# AAIGrid, standard output), averaged down, the single-scale methods
+# (each tile written behind the next one's render), with layers, a 2-D
+# colour map and attention, and the fall-back to exact at a spike in a
+# late tile.
 . "$SRCDIR/tests/lib.sh"
 
 dem=$WORK/f.tif
@@ -43,11 +44,37 @@ same "EXR" -n 5 -of EXR -ot Float32 -- exr
 same "AAIGrid" -n 5 -of AAIGrid -- asc
 same "-outsize" -n 7 -outsize 300 300 -- tif
 same "lambert" -m lambert -- tif
+# single-scale methods write each tile behind the next one's render (on
+# the team's reading thread): striped, COG, averaged down, 3 lights
+same "lambert, striped" -m lambert -co TILED=NO -- tif
+same "lambert, COG" -m lambert -of COG -- tif
+same "lambert, -outsize" -m lambert -outsize 300 0 -- tif
+same "multidirectional, UInt16" -m multidirectional -ot UInt16 -- tif
+same "igor, PNG" -m igor -of PNG -- png
 same "layers" -n 4 --layers -ot Float32 -- tif
 same "--colormap2d" -n 4 --colormap2d duotone -- tif
 centre=$(gdalinfo "$dem" | sed -n 's/^Center *( *\([-0-9.]*\), *\([-0-9.]*\)).*/\1,\2/p')
 same "--focus" -n 5 --focus "$centre" -- tif
 same "--smooth exact" -n 5 --smooth exact -- tif
+
+# a write error on the thread that writes behind the render (a file size
+# limit, its signal ignored): reported, exit status 1, no file left.  Not
+# under ThreadSanitizer, whose runtime dies of the limit itself.
+if [ -n "${TSAN_EXSHADE:-}" ]; then
+	echo "# skipped under ThreadSanitizer: the write error under a file size limit"
+else
+	rc=0
+	( trap '' XFSZ; ulimit -f 100; GDAL_CACHEMAX=1 "$EXSHADE" -q --threads 2 \
+		--mem-limit 16M -m lambert "$dem" "$WORK/limit.tif" ) 2> "$WORK/err" ||
+		rc=$?
+	if [ "$rc" = 1 ] && grep -q "limit.tif: write error" "$WORK/err" &&
+	   [ ! -e "$WORK/limit.tif" ] &&
+	   ! ls "$WORK"/.exshade-* > /dev/null 2>&1; then
+		ok "a write error behind the render: reported, status 1, no file left"
+	else
+		bad "write error: status $rc, $(cat "$WORK/err"), $(ls -a "$WORK")"
+	fi
+fi
 
 # standard output, through the stage
 if "$EXSHADE" -q -n 7 "$dem" - > "$WORK/out.tif" 2> "$WORK/err"; then

@@ -540,6 +540,66 @@ static void case_horn_field_row(void)
 	CASE_END("the one-pass finest field row equals the general way, bit for bit");
 }
 
+/* normals_horn_row() against the general way (normals_row(),
+ * normals_bound_slopes()): bit for bit where it says it made the row,
+ * false on every row whose general way has a nodata cell or a slope
+ * steeper than NORMALS_STEEPEST, and made on every row without NaN or
+ * spike. */
+static void case_horn_row(void)
+{
+	CASE_BEGIN();
+	enum { W = 67 };
+	float rows[3][W + 2];
+	double zx[W], zy[W], gx[W], gy[W];
+	unsigned seed = 54321;
+	int made = 0, refused = 0;
+	for (int trial = 0; trial < 400; trial++) {
+		int w = 1 + trial % W;
+		int kind = trial % 5;   /* 0-2 plain, 3 a NaN, 4 a spike */
+		for (int r = 0; r < 3; r++)
+			for (int c = 0; c < w + 2; c++) {
+				seed = seed * 1103515245u + 12345u;
+				rows[r][c] = (float)((seed >> 8) % 100000) / 7.0f - 5000.0f;
+			}
+		seed = seed * 1103515245u + 12345u;
+		int at = (int)(seed >> 8) % (w + 2), row = (int)(seed >> 4) % 3;
+		if (kind == 3)
+			rows[row][at] = NAN;
+		if (kind == 4)
+			rows[row][at] = 3e38f;
+		bool top = trial % 7 == 0, bottom = trial % 11 == 0,
+		     left = trial % 3 == 0, right = trial % 4 == 0;
+		double ix = (trial % 9 + 1) / 240.0, iy = (trial % 5 + 1) / 180.0;
+		if (kind == 4)
+			ix *= 1e3, iy *= 1e3;
+		bool ok = normals_horn_row(rows[0], rows[1], rows[2], w, top, bottom,
+		                           left, right, ix, iy, zx, zy);
+		normals_row(rows[0], rows[1], rows[2], w, top, bottom, left, right,
+		            ix, iy, gx, gy);
+		bool general_bad = false;
+		for (int x = 0; x < w; x++)
+			general_bad |= isnan(gx[x]) || isnan(gy[x]) ||
+			               fabs(gx[x]) > NORMALS_STEEPEST ||
+			               fabs(gy[x]) > NORMALS_STEEPEST;
+		normals_bound_slopes(gx, gy, w);
+		CHECK(!(ok && general_bad), "trial %d (w %d, kind %d): made a row "
+		      "whose general way has NaN or steep cells", trial, w, kind);
+		CHECK(ok || kind >= 3, "trial %d (w %d): a plain row refused", trial,
+		      w);
+		if (!ok) {
+			refused++;
+			continue;
+		}
+		made++;
+		CHECK(memcmp(zx, gx, sizeof(double) * w) == 0 &&
+		      memcmp(zy, gy, sizeof(double) * w) == 0,
+		      "trial %d (w %d): slopes differ from the general way", trial, w);
+	}
+	/* both outcomes were exercised: plain rows made, NaN rows refused */
+	CHECK(made >= 200 && refused >= 80, "made %d, refused %d", made, refused);
+	CASE_END("the one-pass row of Horn's slopes equals the general way, bit for bit");
+}
+
 int main(void)
 {
 	case_zt();
@@ -556,5 +616,6 @@ int main(void)
 	case_padding();
 	case_field_row();
 	case_horn_field_row();
+	case_horn_row();
 	return unit_exit();
 }

@@ -845,7 +845,10 @@ static long renders_differ(struct render_job *job,
  * lights and the layers, in one tile and in many. */
 static void case_reuse(void)
 {
-	enum { W = 211, H = 157 };
+	/* large enough that the halo of b = 9 (98) leaves tiles worth
+	 * cutting: the planner takes one tile when every region would be
+	 * about the raster */
+	enum { W = 611, H = 457 };
 	static float z[W * H];
 	for (int y = 0; y < H; y++)
 		for (int x = 0; x < W; x++)
