@@ -24,7 +24,7 @@ libexshade_a_SOURCES = \
 	src/shade_combined.c src/shade_igor.c src/shade_curvature.c \
 	src/smooth.h src/smooth.c src/gauss.h src/gauss.c src/convolve_variant.h src/smooth_exact.c \
 	src/smooth_pyramid.h src/smooth_pyramid.c \
-	src/tiles.h src/tiles.c src/render.h src/render.c \
+	src/tiles.h src/tiles.c src/team.h src/team.c src/render.h src/render.c \
 	src/output.h src/output.c src/exr.h src/exr.c \
 	src/colormap.h src/colormap.c src/colormap2d.h src/colormap2d.c \
 	src/compose.h src/compose.c src/attention.h src/attention.c \
@@ -141,7 +141,7 @@ FUZZ_CORE = src/error.c src/mem.c src/normals.c src/plan.c src/shade.c \
 	src/shade_lambert.c src/shade_cosine.c src/shade_toon.c \
 	src/shade_exaggerated.c src/shade_multidirectional.c src/shade_combined.c \
 	src/shade_igor.c src/shade_curvature.c src/smooth.c src/gauss.c src/smooth_exact.c \
-	src/smooth_pyramid.c src/tiles.c src/render.c src/attention.c src/principal.c \
+	src/smooth_pyramid.c src/tiles.c src/team.c src/render.c src/attention.c src/principal.c \
 	src/timing.c
 fuzz:
 	mkdir -p tests/fuzz/bin tests/fuzz/run/options tests/fuzz/run/render \

@@ -10,6 +10,7 @@
 #include "exshade.h"
 #include "gauss.h"
 #include "mem.h"
+#include "team.h"
 #include "smooth.h"
 
 int gauss_kernel(double sigma, float **kern)
@@ -249,6 +250,7 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 		}
 #pragma omp for schedule(dynamic, 1) nowait
 		for (int it = 0; it < items_per_run * nruns; it++) {
+			team_side_step(TIMING_SMOOTH);
 			if (!buf || !rows)
 				continue;
 			int s = it % nruns;
@@ -356,6 +358,7 @@ int gauss_blur_rows(const float *in, float *out, const struct grid *g,
 		}
 #pragma omp for schedule(dynamic, 8) nowait
 		for (int y = n->y0; y < n->y1; y++) {
+			team_side_step(TIMING_SMOOTH);
 			if (!span)
 				continue;
 			if (row_kernel(sx[y], g->raster_w, &hx, &kx) < 0 ||

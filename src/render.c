@@ -22,6 +22,7 @@
 #include "plan.h"
 #include "principal.h"
 #include "render.h"
+#include "team.h"
 #include "timing.h"
 
 struct prefetch;
@@ -159,10 +160,10 @@ static int read_heights(const struct render_job *job, int x0, int y0, int w,
 	return job->read(job->read_data, x0, y0, w, h, z, stride);
 }
 
-/* Heights of the region and of the cells around it that are in the
- * raster; cells outside the raster stay NaN (the edge rule replaces
- * them). */
-static int region_read(struct region *r)
+/* Padded rows FROM .. TO - 1 (0 .. h + 2) of the heights of the region
+ * and of the cells around it that are in the raster; cells outside the
+ * raster stay NaN (the edge rule replaces them). */
+static int region_read_rows(struct region *r, int from, int to)
 {
 	const struct grid *g = &r->g;
 	size_t stride = (size_t)g->w + 2;
@@ -173,7 +174,7 @@ static int region_read(struct region *r)
 	 * and the columns left and right of it in its rows. */
 	int ra = y0 - g->y0 + 1, rb = y1 - g->y0 + 1;
 	int ca = x0 - g->x0 + 1, cb = x1 - g->x0 + 1;
-	for (int y = 0; y < g->h + 2; y++) {
+	for (int y = from; y < to; y++) {
 		float *row = r->hz + (size_t)y * stride;
 		bool out = y < ra || y >= rb;
 		for (int x = 0; x < (out ? (int)stride : ca); x++)
@@ -181,11 +182,21 @@ static int region_read(struct region *r)
 		for (int x = cb; !out && x < (int)stride; x++)
 			row[x] = NAN;
 	}
-	float *dst = r->hz + (size_t)ra * stride + ca;
+	int a = from > ra ? from : ra, b = to < rb ? to : rb;
+	if (a >= b)
+		return 0;
+	float *dst = r->hz + (size_t)a * stride + ca;
 	double t0 = timing_now();
-	int rc = read_heights(r->job, x0, y0, x1 - x0, y1 - y0, dst, stride);
+	int rc = read_heights(r->job, x0, y0 + (a - ra), x1 - x0, b - a, dst,
+	                      stride);
 	timing_add(TIMING_READ, t0);
 	return rc;
+}
+
+/* All of the region's heights (region_read_rows()). */
+static int region_read(struct region *r)
+{
+	return region_read_rows(r, 0, r->g.h + 2);
 }
 
 /* Padded row for region row Y (-1..h): real neighbours inside the
@@ -798,6 +809,7 @@ static int coarse_rows(const struct shading *sh, void *state,
 		int per = sm->row2 ? 2 : 1, units = (sh->ch + per - 1) / per;
 #pragma omp for schedule(dynamic, 64 / per) nowait
 		for (int u = 0; u < units; u++) {
+			team_side_step(TIMING_SHADE);
 			if (!rows || !reader)
 				continue;
 			int y = sh->cy + u * per;
@@ -1028,6 +1040,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 			const struct shade_params *sp = light(job, l);
 #pragma omp parallel for schedule(dynamic, 32)
 			for (int y = cy; y < cy + ch; y++) {
+				team_side_step(TIMING_SHADE);
 				size_t off = fine_off(&sh, y);
 				float *dest = band_dest(&sh, l, i - 1, y);
 				struct field a = field_at(prev, off), c = field_at(cur, off);
@@ -1073,6 +1086,7 @@ static int region_multiscale(struct region *r, int cx, int cy, int cw,
 		t0 = timing_now();
 #pragma omp parallel for schedule(dynamic, 32)
 		for (int y = cy; y < cy + ch; y++) {
+			team_side_step(TIMING_SHADE);
 			struct field nb = field_at(prev, fine_off(&sh, y));
 			if (!finish_row(&sh, &nb, y)) {
 #pragma omp atomic write
@@ -1195,7 +1209,22 @@ struct prefetch {
 	                            * team (region_single), not on a thread */
 	int rc;
 	struct tile_write w;       /* written before the read, when w.band */
+	bool in_team;              /* multiscale: read as side work of the
+	                            * render's loops (team.h), in pieces */
+	bool side_posted;
+	struct team_side side;
 };
+
+/* Padded rows of the heights a piece of side work reads. */
+#define READ_PIECE 256
+
+static int prefetch_piece(void *arg, int k)
+{
+	struct prefetch *p = arg;
+	int from = k * READ_PIECE, all = p->r.g.h + 2;
+	return region_read_rows(&p->r, from,
+	                        from + READ_PIECE < all ? from + READ_PIECE : all);
+}
 
 static int tile_write_run(struct tile_write *t)
 {
@@ -1239,6 +1268,17 @@ static void prefetch_queue(struct prefetch *p, int x0, int y0)
 	p->queued = true;
 }
 
+/* Whether the render's team has more than one thread, so that one of
+ * them can read (and write) while the others render. */
+static bool in_team_possible(void)
+{
+#ifdef _OPENMP
+	return omp_get_max_threads() > 1;
+#else
+	return false;
+#endif
+}
+
 static bool prefetch_queued(const struct prefetch *p)
 {
 	return p->queued;
@@ -1254,10 +1294,20 @@ static void prefetch_run(struct prefetch *p)
 
 static void heights_done(struct region *r)
 {
-	if (r->next) {
-		r->next->r.hz = r->hz;
-		prefetch_start(r->next, r->next_x0, r->next_y0);
+	struct prefetch *p = r->next;
+	if (!p)
+		return;
+	p->r.hz = r->hz;
+	if (!p->in_team) {
+		prefetch_start(p, r->next_x0, r->next_y0);
+		return;
 	}
+	p->r.g.x0 = r->next_x0;
+	p->r.g.y0 = r->next_y0;
+	p->read = true;
+	p->side_posted = true;
+	team_side_post(&p->side, prefetch_piece, p,
+	               (p->r.g.h + 2 + READ_PIECE - 1) / READ_PIECE);
 }
 
 /* Let P's read finish (if one runs): before anything else uses GDAL,
@@ -1267,6 +1317,12 @@ static void prefetch_join(struct prefetch *p)
 {
 	if (p->queued)             /* not run by a team: run here */
 		prefetch_run(p);
+	if (p->side_posted) {      /* the pieces no loop took, here */
+		p->rc = team_side_finish();
+		p->side_posted = false;
+		p->joined = true;
+		return;
+	}
 	if (!p->running)
 		return;
 	pthread_join(p->thread, NULL);
@@ -1328,10 +1384,7 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	bool behind = !share && ahead && j.block_sink;
 	/* With more than one thread, the team that renders a tile also reads
 	 * the next one (and writes the one before). */
-	bool in_team = false;
-#ifdef _OPENMP
-	in_team = !share && omp_get_max_threads() > 1;
-#endif
+	bool in_team = !share && in_team_possible();
 	float *back = behind ? mem_alloc(sizeof(float) * bplane * planes_of(&j).n)
 	                     : NULL;
 	struct tile_write pending = { 0 };
@@ -1339,6 +1392,9 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	    region_open(&r, &j, &t, j.holes, true) < 0 ||
 	    (ahead && region_open(&pf.r, &j, &t, j.holes, !share) < 0))
 		goto cleanup;
+	/* Multiscale methods on more than one thread read the next heights
+	 * between the iterations of their loops (team.h). */
+	pf.in_team = share && in_team_possible();
 	struct progress pr = { progress, progress_data, 0, (double)t.nx * t.ny,
 	                       1.0, 0 };
 	if (j.method->multiscale) {

@@ -49,6 +49,7 @@
 #include "mem.h"
 #include "smooth.h"
 #include "smooth_pyramid.h"
+#include "team.h"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define HOT __attribute__((target_clones("avx512f", "avx2", "default")))
@@ -428,6 +429,7 @@ static int reduce_strips(const struct reduce_in *in, float *const *out,
 		}
 #pragma omp for schedule(dynamic, 1) nowait
 		for (int st = 0; st < nstrips; st++) {
+			team_side_step(TIMING_SMOOTH);
 			if (fr && !made)
 				continue;
 			int k0 = st * REDUCE_STRIP;
@@ -636,11 +638,14 @@ static void upsample_plane(const struct pyramid *s, const float *lev, int L,
 	int j0 = upsample_at(s, L, n->y0, &g);
 	int j1 = upsample_at(s, L, n->y1 - 1, &g) + 3;
 #pragma omp parallel for schedule(dynamic, 16)
-	for (int j = j0; j <= j1; j++)
+	for (int j = j0; j <= j1; j++) {
+		team_side_step(TIMING_SMOOTH);
 		upsample_x(s, lev + (size_t)j * nx, 0, L, xa, n->x1,
 		           t + (size_t)(j - j0) * nw);
+	}
 #pragma omp parallel for schedule(dynamic, 16)
 	for (int y = n->y0; y < n->y1; y++) {
+		team_side_step(TIMING_SMOOTH);
 		const float *gy;
 		int k = upsample_at(s, L, y, &gy) - j0;
 		const float *r0 = t + (size_t)k * nw;
