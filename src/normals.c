@@ -321,6 +321,21 @@ static inline __attribute__((always_inline)) int64_t slope_bits(double x,
 	return u > v ? u : v;
 }
 
+/* Horn's slopes of inner cell C as inner() makes them, without its
+ * selects: a NaN neighbour gives NaN slopes. */
+static inline __attribute__((always_inline)) void
+horn_plain_cell(const float *restrict up, const float *restrict mid,
+                const float *restrict down, int c, double inv8dx,
+                double inv8dy, double *x, double *y)
+{
+	double e = mid[c + 1];
+	double a = up[c], b = up[c + 1], cc = up[c + 2];
+	double d = mid[c], f = mid[c + 2];
+	double g = down[c], h = down[c + 1], i = down[c + 2];
+	*x = ((cc + 2 * f + i) - (a + 2 * d + g)) * inv8dx + 0 * e;
+	*y = ((a + 2 * b + cc) - (g + 2 * h + i)) * inv8dy + 0 * e;
+}
+
 /* The inner cells of normals_horn_field_row(): inner(), the bound and
  * field_cells() at once, without inner()'s selects (a NaN neighbour
  * gives a NaN slope here).  Returns the largest slope_bits() of the
@@ -334,14 +349,8 @@ horn_field_cells(const float *restrict up, const float *restrict mid,
 {
 	int64_t m = 0;
 	for (int c = 1; c < w - 1; c++) {
-		double e = mid[c + 1];
-		double a = up[c], b = up[c + 1], cc = up[c + 2];
-		double d = mid[c], f = mid[c + 2];
-		double g = down[c], h = down[c + 1], i = down[c + 2];
-		double x = ((cc + 2 * f + i) - (a + 2 * d + g)) * inv8dx;
-		double y = ((a + 2 * b + cc) - (g + 2 * h + i)) * inv8dy;
-		x = x + 0 * e;
-		y = y + 0 * e;
+		double x, y;
+		horn_plain_cell(up, mid, down, c, inv8dx, inv8dy, &x, &y);
 		p[c] = (float)-x;
 		q[c] = (float)-y;
 		if (has_w)
@@ -412,14 +421,8 @@ HOT static int64_t horn_plain(const float *restrict up,
 {
 	int64_t m = 0;
 	for (int c = 1; c < w - 1; c++) {
-		double e = mid[c + 1];
-		double a = up[c], b = up[c + 1], cc = up[c + 2];
-		double d = mid[c], f = mid[c + 2];
-		double g = down[c], h = down[c + 1], i = down[c + 2];
-		double x = ((cc + 2 * f + i) - (a + 2 * d + g)) * inv8dx;
-		double y = ((a + 2 * b + cc) - (g + 2 * h + i)) * inv8dy;
-		x = x + 0 * e;
-		y = y + 0 * e;
+		double x, y;
+		horn_plain_cell(up, mid, down, c, inv8dx, inv8dy, &x, &y);
 		zx[c] = x;
 		zy[c] = y;
 		int64_t k = slope_bits(x, y);

@@ -473,6 +473,67 @@ static void case_field_row(void)
 	CASE_END("the finest field's row and its steepest slope, cell by cell");
 }
 
+/* The padded rows of TRIAL for the one-pass cases (ROWS: 3 rows of
+ * WMAX + 2): random heights, W = 1 + TRIAL % WMAX wide, with a NaN
+ * (kind 3) or a spike (kind 4, with large inverse spacings) in one
+ * cell; its edge flags and inverse spacings. */
+struct trial_rows {
+	int w, kind;               /* 0-2 plain, 3 a NaN, 4 a spike */
+	bool top, bottom, left, right;
+	double ix, iy;
+};
+
+static void trial_rows(int trial, int wmax, unsigned *seed, float *rows,
+                       struct trial_rows *t)
+{
+	int w = 1 + trial % wmax, pw = wmax + 2;
+	t->w = w;
+	t->kind = trial % 5;
+	for (int r = 0; r < 3; r++)
+		for (int c = 0; c < w + 2; c++) {
+			*seed = *seed * 1103515245u + 12345u;
+			rows[r * pw + c] = (float)((*seed >> 8) % 100000) / 7.0f - 5000.0f;
+		}
+	*seed = *seed * 1103515245u + 12345u;
+	int at = (int)(*seed >> 8) % (w + 2), row = (int)(*seed >> 4) % 3;
+	if (t->kind == 3)
+		rows[row * pw + at] = NAN;
+	if (t->kind == 4)
+		rows[row * pw + at] = 3e38f;
+	t->top = trial % 7 == 0;
+	t->bottom = trial % 11 == 0;
+	t->left = trial % 3 == 0;
+	t->right = trial % 4 == 0;
+	t->ix = (trial % 9 + 1) / 240.0;
+	t->iy = (trial % 5 + 1) / 180.0;
+	if (t->kind == 4)
+		t->ix *= 1e3, t->iy *= 1e3;
+}
+
+/* Whether a cell of the general way's row is NaN or steeper than
+ * NORMALS_STEEPEST: the rows the one-pass ways refuse. */
+static bool bad_slopes(const double *zx, const double *zy, int w)
+{
+	bool bad = false;
+	for (int x = 0; x < w; x++)
+		bad |= isnan(zx[x]) || isnan(zy[x]) ||
+		       fabs(zx[x]) > NORMALS_STEEPEST || fabs(zy[x]) > NORMALS_STEEPEST;
+	return bad;
+}
+
+/* A one-pass way made the row (OK) only if its general way has no BAD
+ * cell, and every plain row (KIND < 3); counted in MADE or REFUSED.
+ * Returns OK. */
+static bool made_as_it_should(bool ok, bool bad, int trial, int w, int kind,
+                              int *made, int *refused)
+{
+	CHECK(!(ok && bad), "trial %d (w %d, kind %d): made a row whose general "
+	      "way has NaN or steep cells", trial, w, kind);
+	CHECK(ok || kind >= 3, "trial %d (w %d): a plain row refused", trial, w);
+	*(ok ? made : refused) += 1;
+	return ok;
+}
+
 /* normals_horn_field_row() against the general way (normals_row(),
  * normals_bound_slopes(), normals_field_row()): bit for bit where it
  * says it made the row, false on every row whose general way has a
@@ -488,46 +549,23 @@ static void case_horn_field_row(void)
 	unsigned seed = 12345;
 	int made = 0, refused = 0;
 	for (int trial = 0; trial < 400; trial++) {
-		int w = 1 + trial % W;
-		int kind = trial % 5;   /* 0-2 plain, 3 a NaN, 4 a spike */
-		for (int r = 0; r < 3; r++)
-			for (int c = 0; c < w + 2; c++) {
-				seed = seed * 1103515245u + 12345u;
-				rows[r][c] = (float)((seed >> 8) % 100000) / 7.0f - 5000.0f;
-			}
-		seed = seed * 1103515245u + 12345u;
-		int at = (int)(seed >> 8) % (w + 2), row = (int)(seed >> 4) % 3;
-		if (kind == 3)
-			rows[row][at] = NAN;
-		if (kind == 4)
-			rows[row][at] = 3e38f;
-		bool top = trial % 7 == 0, bottom = trial % 11 == 0,
-		     left = trial % 3 == 0, right = trial % 4 == 0;
-		double ix = (trial % 9 + 1) / 240.0, iy = (trial % 5 + 1) / 180.0;
-		if (kind == 4)
-			ix *= 1e3, iy *= 1e3;
+		struct trial_rows t;
+		trial_rows(trial, W, &seed, &rows[0][0], &t);
+		int w = t.w, kind = t.kind;
+		bool top = t.top, bottom = t.bottom, left = t.left, right = t.right;
+		double ix = t.ix, iy = t.iy;
 		double st = -1;
 		bool ok = normals_horn_field_row(rows[0], rows[1], rows[2], w, top,
 		                                 bottom, left, right, ix, iy, true, p,
 		                                 q, wt, &st);
 		normals_row(rows[0], rows[1], rows[2], w, top, bottom, left, right,
 		            ix, iy, zx, zy);
-		bool general_bad = false;
-		for (int x = 0; x < w; x++)
-			general_bad |= isnan(zx[x]) || isnan(zy[x]) ||
-			               fabs(zx[x]) > NORMALS_STEEPEST ||
-			               fabs(zy[x]) > NORMALS_STEEPEST;
+		bool general_bad = bad_slopes(zx, zy, w);
 		normals_bound_slopes(zx, zy, w);
 		double gst = normals_field_row(zx, zy, w, true, gp, gq, gw);
-		CHECK(!(ok && general_bad), "trial %d (w %d, kind %d): made a row "
-		      "whose general way has NaN or steep cells", trial, w, kind);
-		CHECK(ok || kind >= 3, "trial %d (w %d): a plain row refused", trial,
-		      w);
-		if (!ok) {
-			refused++;
+		if (!made_as_it_should(ok, general_bad, trial, w, kind, &made,
+		                       &refused))
 			continue;
-		}
-		made++;
 		CHECK(memcmp(&st, &gst, sizeof st) == 0, "trial %d: steepest %.17g, "
 		      "the general way %.17g", trial, st, gst);
 		CHECK(memcmp(p, gp, sizeof(float) * w) == 0 &&
@@ -554,43 +592,20 @@ static void case_horn_row(void)
 	unsigned seed = 54321;
 	int made = 0, refused = 0;
 	for (int trial = 0; trial < 400; trial++) {
-		int w = 1 + trial % W;
-		int kind = trial % 5;   /* 0-2 plain, 3 a NaN, 4 a spike */
-		for (int r = 0; r < 3; r++)
-			for (int c = 0; c < w + 2; c++) {
-				seed = seed * 1103515245u + 12345u;
-				rows[r][c] = (float)((seed >> 8) % 100000) / 7.0f - 5000.0f;
-			}
-		seed = seed * 1103515245u + 12345u;
-		int at = (int)(seed >> 8) % (w + 2), row = (int)(seed >> 4) % 3;
-		if (kind == 3)
-			rows[row][at] = NAN;
-		if (kind == 4)
-			rows[row][at] = 3e38f;
-		bool top = trial % 7 == 0, bottom = trial % 11 == 0,
-		     left = trial % 3 == 0, right = trial % 4 == 0;
-		double ix = (trial % 9 + 1) / 240.0, iy = (trial % 5 + 1) / 180.0;
-		if (kind == 4)
-			ix *= 1e3, iy *= 1e3;
+		struct trial_rows t;
+		trial_rows(trial, W, &seed, &rows[0][0], &t);
+		int w = t.w, kind = t.kind;
+		bool top = t.top, bottom = t.bottom, left = t.left, right = t.right;
+		double ix = t.ix, iy = t.iy;
 		bool ok = normals_horn_row(rows[0], rows[1], rows[2], w, top, bottom,
 		                           left, right, ix, iy, zx, zy);
 		normals_row(rows[0], rows[1], rows[2], w, top, bottom, left, right,
 		            ix, iy, gx, gy);
-		bool general_bad = false;
-		for (int x = 0; x < w; x++)
-			general_bad |= isnan(gx[x]) || isnan(gy[x]) ||
-			               fabs(gx[x]) > NORMALS_STEEPEST ||
-			               fabs(gy[x]) > NORMALS_STEEPEST;
+		bool general_bad = bad_slopes(gx, gy, w);
 		normals_bound_slopes(gx, gy, w);
-		CHECK(!(ok && general_bad), "trial %d (w %d, kind %d): made a row "
-		      "whose general way has NaN or steep cells", trial, w, kind);
-		CHECK(ok || kind >= 3, "trial %d (w %d): a plain row refused", trial,
-		      w);
-		if (!ok) {
-			refused++;
+		if (!made_as_it_should(ok, general_bad, trial, w, kind, &made,
+		                       &refused))
 			continue;
-		}
-		made++;
 		CHECK(memcmp(zx, gx, sizeof(double) * w) == 0 &&
 		      memcmp(zy, gy, sizeof(double) * w) == 0,
 		      "trial %d (w %d): slopes differ from the general way", trial, w);

@@ -31,13 +31,15 @@ static int piece(void *arg, int k)
 	return k == g->fail_at ? -1 : 0;
 }
 
-static void start(struct log *g, int fail_at)
+/* A job of N pieces logged in G (piece FAIL_AT fails), posted as S. */
+static void start(struct team_side *s, struct log *g, int fail_at)
 {
 	memset(g->order, -1, sizeof g->order);
 	g->ran = 0;
 	atomic_store(&g->inside, 0);
 	atomic_store(&g->most, 0);
 	g->fail_at = fail_at;
+	team_side_post(s, piece, g, N);
 }
 
 /* Every piece once, in order, never two at once. */
@@ -55,8 +57,7 @@ static void case_loop_takes(void)
 	CASE_BEGIN();
 	struct team_side s;
 	struct log g;
-	start(&g, -1);
-	team_side_post(&s, piece, &g, N);
+	start(&s, &g, -1);
 	/* more iterations than pieces: the loop takes them all */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(2)
 	for (int i = 0; i < 4 * N; i++) {
@@ -84,8 +85,7 @@ static void case_steps(void)
 	CASE_BEGIN();
 	struct team_side s;
 	struct log g;
-	start(&g, -1);
-	team_side_post(&s, piece, &g, N);
+	start(&s, &g, -1);
 	for (int i = 0; i < N; i++) {
 		team_side_step(TIMING_SMOOTH);
 		CHECK(g.ran == i + 1, "step %d: %d pieces ran", i, g.ran);
@@ -102,8 +102,7 @@ static void case_finish_rest(void)
 	CASE_BEGIN();
 	struct team_side s;
 	struct log g;
-	start(&g, -1);
-	team_side_post(&s, piece, &g, N);
+	start(&s, &g, -1);
 	/* a short loop takes some; finish runs the rest */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(2)
 	for (int i = 0; i < 5; i++)
@@ -119,16 +118,14 @@ static void case_failure(void)
 	CASE_BEGIN();
 	struct team_side s;
 	struct log g;
-	start(&g, 17);
-	team_side_post(&s, piece, &g, N);
+	start(&s, &g, 17);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(3)
 	for (int i = 0; i < 2 * N; i++)
 		team_side_step(TIMING_SMOOTH);
 	CHECK_INT(team_side_finish(), -1);
 	check_log(&g);
 	/* the next job starts clean */
-	start(&g, -1);
-	team_side_post(&s, piece, &g, N);
+	start(&s, &g, -1);
 	CHECK_INT(team_side_finish(), 0);
 	check_log(&g);
 	CASE_END("side work: a failed piece fails the job, not the next one");
