@@ -72,7 +72,7 @@ AC_ARG_ENABLE([ubsan],
 SAN_FLAGS=
 AS_IF([test "x$enable_asan" = xyes], [SAN_FLAGS="$SAN_FLAGS -fsanitize=address"])
 AS_IF([test "x$enable_ubsan" = xyes],
-      [SAN_FLAGS="$SAN_FLAGS -fsanitize=undefined -fno-sanitize-recover=undefined"])
+      [SAN_FLAGS="$SAN_FLAGS -fsanitize=undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow"])
 AS_IF([test -n "$SAN_FLAGS"], [SAN_FLAGS="$SAN_FLAGS -fno-omit-frame-pointer -g"])
 AC_SUBST([SAN_FLAGS])
 

@@ -59,8 +59,12 @@ HOT static void lambert_row(const double *zx, const double *zy, int w,
 			o[x] = (float)(gx != gx ? NAN : c);
 		}
 		int any = 0;
-		for (int x = 0; x < n; x++)
-			any |= lambert_misses(vf[x], o[x]) & (o[x] == o[x]);
+		for (int x = 0; x < n; x++) {
+			/* a nodata cell's NaN is tested as 0 (no float to int of
+			 * NaN), and never made again */
+			float c = o[x] == o[x] ? o[x] : 0.0f;
+			any |= lambert_misses(vf[x], c) & (o[x] == o[x]);
+		}
 		for (int x = 0; any && x < n; x++)
 			if (o[x] == o[x] && lambert_misses(vf[x], o[x]))
 				o[x] = (float)lambert_pixel(ax[x], ay[x], p);
