@@ -10,8 +10,8 @@
 #include "exshade.h"
 #include "gauss.h"
 #include "mem.h"
-#include "team.h"
 #include "smooth.h"
+#include "team.h"
 
 int gauss_kernel(double sigma, float **kern)
 {

@@ -42,8 +42,6 @@ struct region {
 };
 
 static void heights_done(struct region *r);
-static bool prefetch_queued(const struct prefetch *p);
-static void prefetch_run(struct prefetch *p);
 
 /* Where each plane of render_planes() is. */
 struct planes {
@@ -372,8 +370,9 @@ static void single_row(const struct region *r, struct slopes *s, int cx,
 
 /* Single-scale methods: every core cell from its own 3x3 window, rows in
  * parallel, each thread with its own scratch (a row is the same floats
- * on any thread).  Progress is reported by the team's first thread, the
- * caller's, which also has the error record. */
+ * on any thread), taking the posted side work (team.h) between rows.
+ * Progress is reported by the team's first thread, the caller's, which
+ * also has the error record. */
 static int region_single(struct region *r, int cx, int cy, int cw, int ch,
                          float *band, size_t bstride, size_t bplane,
                          struct progress *pr)
@@ -381,16 +380,10 @@ static int region_single(struct region *r, int cx, int cy, int cw, int ch,
 	const struct render_job *j = r->job;
 	struct planes pl = planes_of(j);
 	int failed = 0, stop = 0, done = 0;
-	struct prefetch *io = r->next && prefetch_queued(r->next) ? r->next : NULL;
 	if (pl.z >= 0)
 		copy_heights(r, cx, cy, cw, ch, band + pl.z * bplane, bstride);
 #pragma omp parallel
 	{
-		if (io) {
-			/* the next tile's read (and the last one's write) */
-#pragma omp single nowait
-			prefetch_run(io);
-		}
 		struct slopes s;
 		bool ok = slopes_open(&s, r->g.w) == 0, first = true;
 		int next = 256;
@@ -403,6 +396,8 @@ static int region_single(struct region *r, int cx, int cy, int cw, int ch,
 		}
 #pragma omp for schedule(dynamic, 16) nowait
 		for (int y = 0; y < ch; y++) {
+			/* a row times its own stages: no team time to move */
+			team_side_step(TIMING_STAGES);
 			int quit;
 #pragma omp atomic read
 			quit = stop;
@@ -1183,10 +1178,9 @@ void render_plan(const struct render_job *job, struct tiles *t)
 	           job->block_sink ? job->align_h : 0, t);
 }
 
-/* A tile's core planes for the job's block sink: written behind the
- * render by single-scale methods, before the next read and by the same
- * thread, so that the input and the output are still used by one thread
- * at a time. */
+/* A tile's core planes for the job's block sink.  Single-scale methods
+ * write it behind the render, with the next read and before it, so that
+ * the input and the output are still used by one thread at a time. */
 struct tile_write {
 	const struct render_job *job;
 	void *data;
@@ -1196,35 +1190,24 @@ struct tile_write {
 	int rc;
 };
 
-/* The heights of the next tile's region, read while a tile renders, on a
- * thread of their own or (single-scale methods on more than one thread)
- * by a thread of the render's team: the only reads of the input then, so
- * its GDAL handle is used by one thread at a time. */
+/* The heights of the next tile's region, read while a tile renders (and,
+ * for single-scale methods, the tile before written first): on a thread
+ * of their own, or with more than one thread as side work of the
+ * render's own loops (team.h), in pieces.  These are the only reads of
+ * the input then, so its GDAL handle is used by one thread at a time. */
 struct prefetch {
 	struct region r;       /* the next region: its grid, its own heights */
+	struct tile_write w;   /* written before the read, when w.band */
+	bool in_team;          /* as side work (else on a thread) */
 	pthread_t thread;
-	bool running, joined;      /* a read started; it finished, unclaimed */
-	bool read;                 /* whether this start reads */
-	bool queued;               /* to run in the next single-scale region's
-	                            * team (region_single), not on a thread */
-	int rc;
-	struct tile_write w;       /* written before the read, when w.band */
-	bool in_team;              /* multiscale: read as side work of the
-	                            * render's loops (team.h), in pieces */
-	bool side_posted;
 	struct team_side side;
+	bool running, posted;  /* started on the thread, or as side work */
+	bool joined;           /* it finished, unclaimed */
+	int rc;                /* of the read */
 };
 
 /* Padded rows of the heights a piece of side work reads. */
 #define READ_PIECE 256
-
-static int prefetch_piece(void *arg, int k)
-{
-	struct prefetch *p = arg;
-	int from = k * READ_PIECE, all = p->r.g.h + 2;
-	return region_read_rows(&p->r, from,
-	                        from + READ_PIECE < all ? from + READ_PIECE : all);
-}
 
 static int tile_write_run(struct tile_write *t)
 {
@@ -1235,13 +1218,33 @@ static int tile_write_run(struct tile_write *t)
 	return t->rc;
 }
 
+/* P's work in pieces: the write, when P has one, then its read in
+ * pieces of READ_PIECE padded rows. */
+static int prefetch_pieces(const struct prefetch *p)
+{
+	return (p->w.band ? 1 : 0) + (p->r.g.h + 2 + READ_PIECE - 1) / READ_PIECE;
+}
+
+/* Piece K of prefetch_pieces(): 0, or -1 when a read failed (a write
+ * error is the write's own, seen by prefetch_written()). */
+static int prefetch_piece(void *arg, int k)
+{
+	struct prefetch *p = arg;
+	if (p->w.band && k-- == 0) {
+		tile_write_run(&p->w);
+		return 0;
+	}
+	int from = k * READ_PIECE, all = p->r.g.h + 2;
+	return region_read_rows(&p->r, from,
+	                        from + READ_PIECE < all ? from + READ_PIECE : all);
+}
+
 static void *prefetch_main(void *arg)
 {
 	struct prefetch *p = arg;
-	if (p->w.band)
-		tile_write_run(&p->w);
-	if (p->read)
-		p->rc = region_read(&p->r);
+	p->rc = 0;
+	for (int k = 0, n = prefetch_pieces(p); k < n; k++)
+		p->rc |= prefetch_piece(p, k);
 	return NULL;
 }
 
@@ -1251,25 +1254,17 @@ static void prefetch_start(struct prefetch *p, int x0, int y0)
 {
 	p->r.g.x0 = x0;
 	p->r.g.y0 = y0;
-	p->read = true;
 	p->w.rc = 1;
+	if (p->in_team) {
+		p->posted = true;
+		team_side_post(&p->side, prefetch_piece, p, prefetch_pieces(p));
+		return;
+	}
 	p->running = pthread_create(&p->thread, NULL, prefetch_main, p) == 0;
 }
 
-/* prefetch_start() for the team of the region that renders next: one of
- * its threads makes the write and the read while the others render (no
- * thread more than the team, none spinning meanwhile). */
-static void prefetch_queue(struct prefetch *p, int x0, int y0)
-{
-	p->r.g.x0 = x0;
-	p->r.g.y0 = y0;
-	p->read = true;
-	p->w.rc = 1;
-	p->queued = true;
-}
-
-/* Whether the render's team has more than one thread, so that one of
- * them can read (and write) while the others render. */
+/* Whether the render's team has more than one thread, so that side work
+ * can run between its loops' iterations while the others go on. */
 static bool in_team_possible(void)
 {
 #ifdef _OPENMP
@@ -1279,35 +1274,12 @@ static bool in_team_possible(void)
 #endif
 }
 
-static bool prefetch_queued(const struct prefetch *p)
-{
-	return p->queued;
-}
-
-/* P's queued write and read, made on this thread. */
-static void prefetch_run(struct prefetch *p)
-{
-	prefetch_main(p);
-	p->queued = false;
-	p->joined = true;
-}
-
 static void heights_done(struct region *r)
 {
-	struct prefetch *p = r->next;
-	if (!p)
-		return;
-	p->r.hz = r->hz;
-	if (!p->in_team) {
-		prefetch_start(p, r->next_x0, r->next_y0);
-		return;
+	if (r->next) {
+		r->next->r.hz = r->hz;
+		prefetch_start(r->next, r->next_x0, r->next_y0);
 	}
-	p->r.g.x0 = r->next_x0;
-	p->r.g.y0 = r->next_y0;
-	p->read = true;
-	p->side_posted = true;
-	team_side_post(&p->side, prefetch_piece, p,
-	               (p->r.g.h + 2 + READ_PIECE - 1) / READ_PIECE);
 }
 
 /* Let P's read finish (if one runs): before anything else uses GDAL,
@@ -1315,11 +1287,9 @@ static void heights_done(struct region *r)
  * dataset's blocks (the output's) on its thread. */
 static void prefetch_join(struct prefetch *p)
 {
-	if (p->queued)             /* not run by a team: run here */
-		prefetch_run(p);
-	if (p->side_posted) {      /* the pieces no loop took, here */
+	if (p->posted) {           /* the pieces no loop took, here */
 		p->rc = team_side_finish();
-		p->side_posted = false;
+		p->posted = false;
 		p->joined = true;
 		return;
 	}
@@ -1382,9 +1352,6 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	/* Single-scale methods write each tile while the next renders, with
 	 * the read ahead, from a second band (tile_write). */
 	bool behind = !share && ahead && j.block_sink;
-	/* With more than one thread, the team that renders a tile also reads
-	 * the next one (and writes the one before). */
-	bool in_team = !share && in_team_possible();
 	float *back = behind ? mem_alloc(sizeof(float) * bplane * planes_of(&j).n)
 	                     : NULL;
 	struct tile_write pending = { 0 };
@@ -1392,9 +1359,7 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	    region_open(&r, &j, &t, j.holes, true) < 0 ||
 	    (ahead && region_open(&pf.r, &j, &t, j.holes, !share) < 0))
 		goto cleanup;
-	/* Multiscale methods on more than one thread read the next heights
-	 * between the iterations of their loops (team.h). */
-	pf.in_team = share && in_team_possible();
+	pf.in_team = in_team_possible();
 	struct progress pr = { progress, progress_data, 0, (double)t.nx * t.ny,
 	                       1.0, 0 };
 	if (j.method->multiscale) {
@@ -1435,12 +1400,7 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 				} else {
 					pf.w = pending;     /* the tile before, if behind */
 					pending.band = NULL;
-					if (in_team) {
-						r.next = &pf;
-						prefetch_queue(&pf, rx0, ry0);
-					} else {
-						prefetch_start(&pf, rx0, ry0);
-					}
+					prefetch_start(&pf, rx0, ry0);
 				}
 			} else if (pending.band) {  /* the last tile: nothing to read */
 				if (tile_write_run(&pending) < 0)
@@ -1461,19 +1421,17 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 					*job->steepest = r.steepest;
 				goto cleanup;
 			}
+			struct tile_write done = { &j, data, cx0 - wx, cy0 - wy, cw, ch,
+			                           band, bw, bplane, 1 };
 			if (behind) {
-				pending = (struct tile_write){ &j, data, cx0 - wx, cy0 - wy,
-				                               cw, ch, band, bw, bplane, 1 };
+				pending = done;
 				float *b = band;
 				band = back;
 				back = b;
 			} else {
-				prefetch_join(&pf);
-				double t0 = timing_now();
-				if (j.block_sink && j.block_sink(data, cx0 - wx, cy0 - wy, cw,
-				                                 ch, band, bw, bplane) < 0)
+				prefetch_join(&pf);     /* before the output is written */
+				if (j.block_sink && tile_write_run(&done) < 0)
 					goto cleanup;
-				timing_add(TIMING_WRITE, t0);
 			}
 			pr.tile++;
 			if (report(&pr, 0) < 0)

@@ -32,7 +32,7 @@ double shade_gdaldem_c(double v)
 	if (v != v)
 		return v;
 	float vf = (float)v;
-	int b = vf < 1.5f ? 1 : vf >= 254.5f ? 255 : (int)(vf + 0.5f);
+	int b = shade_gdaldem_byte(vf);
 	float c = (float)shade_clamp((v - 1.0) / 254.0, 0.0, 1.0);
 	while (output_byte(c) < b && c < 1.0f)
 		c = nextafterf(c, 2.0f);

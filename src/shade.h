@@ -70,6 +70,13 @@ const struct shade_method *shade_find(const char *name);
  * (gdaldem's -igor gives 0, its nodata, for V < 0.5). */
 double shade_gdaldem_c(double v);
 
+/* The Byte shade_gdaldem_c() aims at: gdaldem's for V given as the float
+ * VF (a number), at least 1. */
+static inline int shade_gdaldem_byte(float vf)
+{
+	return vf < 1.5f ? 1 : vf >= 254.5f ? 255 : (int)(vf + 0.5f);
+}
+
 /* l = (sin az cos alt, cos az cos alt, sin alt), angles in degrees. */
 void shade_light(double az, double alt, double l[3]);
 

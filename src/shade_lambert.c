@@ -18,13 +18,11 @@ static double lambert_pixel(double zx, double zy, const struct shade_params *p)
 #define HOT
 #endif
 
-/* Whether the Byte that gdaldem gives V (as the float VF) is not the one
- * that c encodes to. */
+/* Whether C encodes to another Byte than gdaldem's for V (as the float
+ * VF); NaN (nodata, Byte 0) always does. */
 static inline int lambert_misses(float vf, float c)
 {
-	int b = vf < 1.5f ? 1 : vf >= 254.5f ? 255 : (int)(vf + 0.5f);
-	int got = 1 + (int)(254.0f * c + 0.5f);
-	return got != b;
+	return output_byte(c) != shade_gdaldem_byte(vf);
 }
 
 /* lambert_pixel for a row, in blocks: the first loop is shade_gdaldem_c's
@@ -58,15 +56,11 @@ HOT static void lambert_row(const double *zx, const double *zy, int w,
 			double c = t > 1.0 ? 1.0 : t;
 			o[x] = (float)(gx != gx ? NAN : c);
 		}
-		int any = 0;
-		for (int x = 0; x < n; x++) {
-			/* a nodata cell's NaN is tested as 0 (no float to int of
-			 * NaN), and never made again */
-			float c = o[x] == o[x] ? o[x] : 0.0f;
-			any |= lambert_misses(vf[x], c) & (o[x] == o[x]);
-		}
+		int any = 0;    /* a nodata cell is never made again */
+		for (int x = 0; x < n; x++)
+			any |= lambert_misses(vf[x], o[x]) & (o[x] == o[x]);
 		for (int x = 0; any && x < n; x++)
-			if (o[x] == o[x] && lambert_misses(vf[x], o[x]))
+			if (lambert_misses(vf[x], o[x]) && o[x] == o[x])
 				o[x] = (float)lambert_pixel(ax[x], ay[x], p);
 	}
 }

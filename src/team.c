@@ -39,9 +39,10 @@ void team_side_step(enum timing_stage stage)
 	if (k < s->n) {
 		double t0 = timing_now();
 		run_piece(s, k);
-		/* the piece's own time is the read's (its pieces count it),
-		 * not the loop's */
-		timing_add_seconds(stage, -(timing_now() - t0));
+		/* the piece counts its own time (as a read or a write), which
+		 * is then not the loop's */
+		if (stage < TIMING_STAGES)
+			timing_add_seconds(stage, -(timing_now() - t0));
 	}
 	atomic_store_explicit(&s->busy, 0, memory_order_release);
 }

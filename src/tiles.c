@@ -44,13 +44,16 @@ static double redundancy(const struct tiles *t, int ww, int wh)
 
 /* Cost model of a tiling, in seconds: computing every region pixel
  * (SEC_PER_PX each), plus touching the working memory once (the kernel's
- * page faults and zeroing, about 2 ms per MiB measured here).  Large
- * tiles compute fewer halo pixels twice but fault in more memory and
- * miss the caches: the cheapest tiling is often well under the limit. */
+ * page faults and zeroing, about 2 ms per MiB measured here), plus about
+ * 0.2 ms a tile (its read and write calls and the start of its threads:
+ * -m lambert on 8192^2 took about 0.2 s more in 1024 tiles than in 64).
+ * Large tiles compute fewer halo pixels twice but fault in more memory
+ * and miss the caches: the cheapest tiling is often well under the
+ * limit. */
 static double cost(const struct tiles *t, int ww, int wh, double sec_per_px)
 {
 	return redundancy(t, ww, wh) * (double)ww * wh * sec_per_px +
-	       t->peak / (1024.0 * 1024.0) * 2e-3 + t->nx * t->ny * 1e-3;
+	       t->peak / (1024.0 * 1024.0) * 2e-3 + t->nx * t->ny * 2e-4;
 }
 
 /* Core length for N cores of a window of length W: balanced, then
