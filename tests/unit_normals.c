@@ -473,20 +473,24 @@ static void case_field_row(void)
 	CASE_END("the finest field's row and its steepest slope, cell by cell");
 }
 
-/* The padded rows of TRIAL for the one-pass cases (ROWS: 3 rows of
- * WMAX + 2): random heights, W = 1 + TRIAL % WMAX wide, with a NaN
- * (kind 3) or a spike (kind 4, with large inverse spacings) in one
- * cell; its edge flags and inverse spacings. */
-struct trial_rows {
-	int w, kind;               /* 0-2 plain, 3 a NaN, 4 a spike */
-	bool top, bottom, left, right;
+/* A row for the one-pass cases: TRIAL's padded rows (ROWS, 3 rows of
+ * WMAX + 2): random heights, W = 1 + TRIAL % WMAX wide, with a NaN (kind
+ * 3) or a spike (kind 4, with large inverse spacings) in one cell; its
+ * edge flags and inverse spacings; and the general way's slopes
+ * (normals_row(), then normals_bound_slopes()) into GX, GY, BAD when a
+ * cell of them was NaN or steeper than NORMALS_STEEPEST before the
+ * bound: the rows the one-pass ways refuse. */
+struct trial_row {
+	int trial, w, kind;        /* kind 0-2 plain, 3 a NaN, 4 a spike */
+	bool top, bottom, left, right, bad;
 	double ix, iy;
 };
 
-static void trial_rows(int trial, int wmax, unsigned *seed, float *rows,
-                       struct trial_rows *t)
+static void trial_row(int trial, int wmax, unsigned *seed, float *rows,
+                      double *gx, double *gy, struct trial_row *t)
 {
 	int w = 1 + trial % wmax, pw = wmax + 2;
+	t->trial = trial;
 	t->w = w;
 	t->kind = trial % 5;
 	for (int r = 0; r < 3; r++)
@@ -508,28 +512,26 @@ static void trial_rows(int trial, int wmax, unsigned *seed, float *rows,
 	t->iy = (trial % 5 + 1) / 180.0;
 	if (t->kind == 4)
 		t->ix *= 1e3, t->iy *= 1e3;
-}
-
-/* Whether a cell of the general way's row is NaN or steeper than
- * NORMALS_STEEPEST: the rows the one-pass ways refuse. */
-static bool bad_slopes(const double *zx, const double *zy, int w)
-{
-	bool bad = false;
+	normals_row(rows, rows + pw, rows + 2 * pw, w, t->top, t->bottom, t->left,
+	            t->right, t->ix, t->iy, gx, gy);
+	t->bad = false;
 	for (int x = 0; x < w; x++)
-		bad |= isnan(zx[x]) || isnan(zy[x]) ||
-		       fabs(zx[x]) > NORMALS_STEEPEST || fabs(zy[x]) > NORMALS_STEEPEST;
-	return bad;
+		t->bad |= isnan(gx[x]) || isnan(gy[x]) ||
+		          fabs(gx[x]) > NORMALS_STEEPEST ||
+		          fabs(gy[x]) > NORMALS_STEEPEST;
+	normals_bound_slopes(gx, gy, w);
 }
 
-/* A one-pass way made the row (OK) only if its general way has no BAD
- * cell, and every plain row (KIND < 3); counted in MADE or REFUSED.
- * Returns OK. */
-static bool made_as_it_should(bool ok, bool bad, int trial, int w, int kind,
-                              int *made, int *refused)
+/* A one-pass way made T's row (OK) only if its general way has no bad
+ * cell, and made every plain row; counted in MADE or REFUSED.  Returns
+ * OK. */
+static bool made_as_it_should(bool ok, const struct trial_row *t, int *made,
+                              int *refused)
 {
-	CHECK(!(ok && bad), "trial %d (w %d, kind %d): made a row whose general "
-	      "way has NaN or steep cells", trial, w, kind);
-	CHECK(ok || kind >= 3, "trial %d (w %d): a plain row refused", trial, w);
+	CHECK(!(ok && t->bad), "trial %d (w %d, kind %d): made a row whose "
+	      "general way has NaN or steep cells", t->trial, t->w, t->kind);
+	CHECK(ok || t->kind >= 3, "trial %d (w %d): a plain row refused",
+	      t->trial, t->w);
 	*(ok ? made : refused) += 1;
 	return ok;
 }
@@ -544,34 +546,26 @@ static void case_horn_field_row(void)
 	CASE_BEGIN();
 	enum { W = 67 };
 	float rows[3][W + 2];
-	double zx[W], zy[W];
+	double gx[W], gy[W];
 	float p[W], q[W], wt[W], gp[W], gq[W], gw[W];
 	unsigned seed = 12345;
 	int made = 0, refused = 0;
 	for (int trial = 0; trial < 400; trial++) {
-		struct trial_rows t;
-		trial_rows(trial, W, &seed, &rows[0][0], &t);
-		int w = t.w, kind = t.kind;
-		bool top = t.top, bottom = t.bottom, left = t.left, right = t.right;
-		double ix = t.ix, iy = t.iy;
+		struct trial_row t;
+		trial_row(trial, W, &seed, &rows[0][0], gx, gy, &t);
 		double st = -1;
-		bool ok = normals_horn_field_row(rows[0], rows[1], rows[2], w, top,
-		                                 bottom, left, right, ix, iy, true, p,
-		                                 q, wt, &st);
-		normals_row(rows[0], rows[1], rows[2], w, top, bottom, left, right,
-		            ix, iy, zx, zy);
-		bool general_bad = bad_slopes(zx, zy, w);
-		normals_bound_slopes(zx, zy, w);
-		double gst = normals_field_row(zx, zy, w, true, gp, gq, gw);
-		if (!made_as_it_should(ok, general_bad, trial, w, kind, &made,
-		                       &refused))
+		bool ok = normals_horn_field_row(rows[0], rows[1], rows[2], t.w,
+		                                 t.top, t.bottom, t.left, t.right,
+		                                 t.ix, t.iy, true, p, q, wt, &st);
+		double gst = normals_field_row(gx, gy, t.w, true, gp, gq, gw);
+		if (!made_as_it_should(ok, &t, &made, &refused))
 			continue;
 		CHECK(memcmp(&st, &gst, sizeof st) == 0, "trial %d: steepest %.17g, "
 		      "the general way %.17g", trial, st, gst);
-		CHECK(memcmp(p, gp, sizeof(float) * w) == 0 &&
-		      memcmp(q, gq, sizeof(float) * w) == 0 &&
-		      memcmp(wt, gw, sizeof(float) * w) == 0,
-		      "trial %d (w %d): cells differ from the general way", trial, w);
+		CHECK(memcmp(p, gp, sizeof(float) * t.w) == 0 &&
+		      memcmp(q, gq, sizeof(float) * t.w) == 0 &&
+		      memcmp(wt, gw, sizeof(float) * t.w) == 0,
+		      "trial %d (w %d): cells differ from the general way", trial, t.w);
 	}
 	/* both outcomes were exercised: plain rows made, NaN rows refused */
 	CHECK(made >= 200 && refused >= 80, "made %d, refused %d", made, refused);
@@ -592,23 +586,17 @@ static void case_horn_row(void)
 	unsigned seed = 54321;
 	int made = 0, refused = 0;
 	for (int trial = 0; trial < 400; trial++) {
-		struct trial_rows t;
-		trial_rows(trial, W, &seed, &rows[0][0], &t);
-		int w = t.w, kind = t.kind;
-		bool top = t.top, bottom = t.bottom, left = t.left, right = t.right;
-		double ix = t.ix, iy = t.iy;
-		bool ok = normals_horn_row(rows[0], rows[1], rows[2], w, top, bottom,
-		                           left, right, ix, iy, zx, zy);
-		normals_row(rows[0], rows[1], rows[2], w, top, bottom, left, right,
-		            ix, iy, gx, gy);
-		bool general_bad = bad_slopes(gx, gy, w);
-		normals_bound_slopes(gx, gy, w);
-		if (!made_as_it_should(ok, general_bad, trial, w, kind, &made,
-		                       &refused))
+		struct trial_row t;
+		trial_row(trial, W, &seed, &rows[0][0], gx, gy, &t);
+		bool ok = normals_horn_row(rows[0], rows[1], rows[2], t.w, t.top,
+		                           t.bottom, t.left, t.right, t.ix, t.iy, zx,
+		                           zy);
+		if (!made_as_it_should(ok, &t, &made, &refused))
 			continue;
-		CHECK(memcmp(zx, gx, sizeof(double) * w) == 0 &&
-		      memcmp(zy, gy, sizeof(double) * w) == 0,
-		      "trial %d (w %d): slopes differ from the general way", trial, w);
+		CHECK(memcmp(zx, gx, sizeof(double) * t.w) == 0 &&
+		      memcmp(zy, gy, sizeof(double) * t.w) == 0,
+		      "trial %d (w %d): slopes differ from the general way", trial,
+		      t.w);
 	}
 	/* both outcomes were exercised: plain rows made, NaN rows refused */
 	CHECK(made >= 200 && refused >= 80, "made %d, refused %d", made, refused);
