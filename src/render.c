@@ -1239,12 +1239,15 @@ static int prefetch_piece(void *arg, int k)
 	                        from + READ_PIECE < all ? from + READ_PIECE : all);
 }
 
+/* The same work on a thread of its own, the read in one piece: in
+ * prefetch_pieces() -m lambert on 8192^2 on one thread took 1-5 % longer
+ * (medians of two sets of 8 and 10 alternated runs). */
 static void *prefetch_main(void *arg)
 {
 	struct prefetch *p = arg;
-	p->rc = 0;
-	for (int k = 0, n = prefetch_pieces(p); k < n; k++)
-		p->rc |= prefetch_piece(p, k);
+	if (p->w.band)
+		tile_write_run(&p->w);
+	p->rc = region_read(&p->r);
 	return NULL;
 }
 
