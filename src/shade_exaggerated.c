@@ -83,12 +83,80 @@ detail_cell(float p0, float q0, float az0, float p1, float q1, float az1,
 	return detail_clamp(num, den2);
 }
 
-/* detail_cell() over a row, a block of cells at a time, one step of it
- * per loop: each loop then has a short chain of dependent operations, so
- * that the square roots and divisions of the first and last step overlap
- * the middle step's multiplications (about 1.3 times as fast on AVX2 as
- * one loop of detail_cell, the same floats). */
+/* detail_cell() over a row, in blocks of cells, as a pipeline of its
+ * three steps: pass s takes the inverses of block s, the terms of block
+ * s - 1 and the clamped sums of block s - 2, in one loop.  The cells of
+ * the three are independent, so the square roots and divisions of the
+ * first and third steps run beside the multiplications of the second
+ * (one step per loop over a block, as before, left the divider idle in
+ * the second).  Each cell's floats are the same either way.  A block's
+ * data between the steps: */
 #define DETAIL_BLOCK 256
+
+struct detail_block {
+	float inv[DETAIL_BLOCK], num[DETAIL_BLOCK], den2[DETAIL_BLOCK];
+};
+
+/* The row's arrays and constants, for the steps. */
+struct detail_args {
+	const float *restrict p0, *restrict q0, *restrict w0;
+	const float *restrict p1, *restrict q1, *restrict w1;
+	float lx, ly, lz, a, eps2, k;
+	float *restrict sum;
+};
+
+/* The steps over cells [X, X + M) of the row, J from 0 in the block's
+ * arrays; HAS_W as in detail_row. */
+static inline __attribute__((always_inline)) void
+step_inverse(const struct detail_args *d, int has_w, int x, int m,
+             float *restrict inv)
+{
+	for (int j = 0; j < m; j++)
+		inv[j] = detail_inverse(d->p1[x + j], d->q1[x + j],
+		                        has_w ? d->w1[x + j] : 1.0f);
+}
+
+static inline __attribute__((always_inline)) void
+step_terms(const struct detail_args *d, int has_w, int x, int m,
+           const float *restrict inv, float *restrict num,
+           float *restrict den2)
+{
+	for (int j = 0; j < m; j++) {
+		float az0 = has_w ? d->w0[x + j] : 1.0f,
+		      az1 = has_w ? d->w1[x + j] : 1.0f;
+		detail_terms(d->p0[x + j], d->q0[x + j], az0, d->p1[x + j],
+		             d->q1[x + j], az1, inv[j], d->lx, d->ly, d->lz, d->a,
+		             d->eps2, &num[j], &den2[j]);
+	}
+}
+
+static inline __attribute__((always_inline)) void
+step_sums(const struct detail_args *d, int x, int m,
+          const float *restrict num, const float *restrict den2)
+{
+	for (int j = 0; j < m; j++)
+		d->sum[x + j] += d->k * detail_clamp(num[j], den2[j]);
+}
+
+/* One pass of the pipeline over whole blocks: the inverses of the block
+ * at cell X2 into INV2, the terms of the one at X1 (from B1's inverses,
+ * into NUM1 and DEN1) and the sums of the one at X0 (from B0). */
+static inline __attribute__((always_inline)) void
+step_all(const struct detail_args *d, int has_w, int x2, float *restrict inv2,
+         int x1, const float *restrict inv1, float *restrict num1,
+         float *restrict den1, int x0, const struct detail_block *restrict b0)
+{
+	for (int j = 0; j < DETAIL_BLOCK; j++) {
+		inv2[j] = detail_inverse(d->p1[x2 + j], d->q1[x2 + j],
+		                         has_w ? d->w1[x2 + j] : 1.0f);
+		float az0 = has_w ? d->w0[x1 + j] : 1.0f,
+		      az1 = has_w ? d->w1[x1 + j] : 1.0f;
+		detail_terms(d->p0[x1 + j], d->q0[x1 + j], az0, d->p1[x1 + j],
+		             d->q1[x1 + j], az1, inv1[j], d->lx, d->ly, d->lz,
+		             d->a, d->eps2, &num1[j], &den1[j]);
+		d->sum[x0 + j] += d->k * detail_clamp(b0->num[j], b0->den2[j]);
+	}
+}
 
 static inline __attribute__((always_inline)) void
 detail_row(const float *restrict p0, const float *restrict q0,
@@ -96,27 +164,34 @@ detail_row(const float *restrict p0, const float *restrict q0,
            const float *restrict q1, const float *restrict w1, int has_w,
            int n, const struct shade_params *prm, float *restrict sum)
 {
-	const float lx = (float)prm->l[0], ly = (float)prm->l[1],
-	            lz = (float)prm->l[2], a = (float)prm->a,
-	            eps2 = (float)(prm->eps * prm->eps);
-	const float k = (float)prm->k[0];
-	float inv[DETAIL_BLOCK] __attribute__((aligned(64)));
-	float num[DETAIL_BLOCK] __attribute__((aligned(64)));
-	float den2[DETAIL_BLOCK] __attribute__((aligned(64)));
-	for (int x0 = 0; x0 < n; x0 += DETAIL_BLOCK) {
-		int m = n - x0 < DETAIL_BLOCK ? n - x0 : DETAIL_BLOCK;
-		for (int j = 0; j < m; j++) {
-			int x = x0 + j;
-			inv[j] = detail_inverse(p1[x], q1[x], has_w ? w1[x] : 1.0f);
+	const struct detail_args d = {
+		p0, q0, w0, p1, q1, w1, (float)prm->l[0], (float)prm->l[1],
+		(float)prm->l[2], (float)prm->a, (float)(prm->eps * prm->eps),
+		(float)prm->k[0], sum
+	};
+	/* whole block s in blk[s % 3]; a last, partial one after them */
+	struct detail_block blk[3] __attribute__((aligned(64)));
+	const int B = DETAIL_BLOCK, nb = n / B;
+	for (int s = 0; s < nb + 2; s++) {
+		struct detail_block *b2 = &blk[s % 3], *b1 = &blk[(s + 2) % 3],
+		                    *b0 = &blk[(s + 1) % 3];
+		if (s >= 2 && s < nb) {
+			step_all(&d, has_w, s * B, b2->inv, (s - 1) * B, b1->inv,
+			         b1->num, b1->den2, (s - 2) * B, b0);
+			continue;
 		}
-		for (int j = 0; j < m; j++) {
-			int x = x0 + j;
-			float az0 = has_w ? w0[x] : 1.0f, az1 = has_w ? w1[x] : 1.0f;
-			detail_terms(p0[x], q0[x], az0, p1[x], q1[x], az1, inv[j], lx,
-			             ly, lz, a, eps2, &num[j], &den2[j]);
-		}
-		for (int j = 0; j < m; j++)
-			sum[x0 + j] += k * detail_clamp(num[j], den2[j]);
+		if (s < nb)
+			step_inverse(&d, has_w, s * B, B, b2->inv);
+		if (s >= 1 && s <= nb)
+			step_terms(&d, has_w, (s - 1) * B, B, b1->inv, b1->num, b1->den2);
+		if (s >= 2)
+			step_sums(&d, (s - 2) * B, B, b0->num, b0->den2);
+	}
+	int x = nb * B, m = n - x;
+	if (m > 0) {
+		step_inverse(&d, has_w, x, m, blk[0].inv);
+		step_terms(&d, has_w, x, m, blk[0].inv, blk[0].num, blk[0].den2);
+		step_sums(&d, x, m, blk[0].num, blk[0].den2);
 	}
 }
 

@@ -594,6 +594,62 @@ static void case_exaggerated_terms(void)
 	         "0.651682, clamped to [0, 1]");
 }
 
+/* The detail term over a row (blocks of cells in a pipeline of steps)
+ * gives each cell the floats of the term taken for that cell alone, bit
+ * for bit, at every row length that meets the blocks differently (1 to
+ * 4 blocks of 256 and the cells after them), with and without weights,
+ * and adds to what the sum held. */
+static void case_detail_rows(void)
+{
+	enum { N = 1100 };
+	const struct shade_method *ex = &shade_exaggerated;
+	struct shade_params sp;
+	memset(&sp, 0, sizeof sp);
+	shade_light(315, 45, sp.l);
+	sp.eps = 1e-3;
+	sp.a = 30;
+	sp.b = 2;
+	sp.k[0] = 0.3;
+	static float p0[N], q0[N], w0[N], p1[N], q1[N], w1[N], row[N], one[N];
+	srand(16);
+	for (int x = 0; x < N; x++) {
+		p0[x] = (rand() / (float)RAND_MAX - 0.5f) * 0.2f;
+		q0[x] = (rand() / (float)RAND_MAX - 0.5f) * 0.2f;
+		p1[x] = p0[x] * 0.9f + (rand() / (float)RAND_MAX - 0.5f) * 0.01f;
+		q1[x] = q0[x] * 0.9f + (rand() / (float)RAND_MAX - 0.5f) * 0.01f;
+		w0[x] = x % 13 ? 1.0f - (x % 3) * 0.25f : 0.0f;
+		w1[x] = x % 11 ? 1.0f - (x % 4) * 0.2f : 0.0f;
+	}
+	const int lens[] = { 1, 255, 256, 257, 511, 512, 513, 767, 768, 1000,
+	                     1024, 1099 };
+	for (int weighted = 0; weighted < 2; weighted++) {
+		CASE_BEGIN();
+		struct field ni = { p0, q0, weighted ? w0 : NULL },
+		             ni1 = { p1, q1, weighted ? w1 : NULL };
+		int differ = 0, changed = 0;
+		for (size_t t = 0; t < sizeof lens / sizeof lens[0]; t++) {
+			int n = lens[t], off = (int)(t % 3);
+			for (int x = 0; x < N; x++)
+				row[x] = one[x] = 0.125f * (x % 5);
+			ex->detail(&ni, &ni1, 0, (size_t)off, n, &sp, row);
+			for (int x = 0; x < n; x++)
+				ex->detail(&ni, &ni1, 0, (size_t)(off + x), 1, &sp,
+				           one);
+			for (int x = 0; x < N; x++) {
+				differ += memcmp(&row[x], &one[x], sizeof(float)) != 0;
+				changed += x >= off && x < off + n &&
+				           row[x] != 0.125f * (x % 5);
+			}
+		}
+		CHECK_INT(differ, 0);
+		CHECK(changed > 1000, "the terms changed %d cells", changed);
+		CASE_END(weighted ? "exaggerated detail over rows of 1 to 1099 "
+		                    "cells with weights = cell by cell, bit for bit"
+		                  : "exaggerated detail over rows of 1 to 1099 "
+		                    "cells = cell by cell, bit for bit");
+	}
+}
+
 /* Row kernels (pixel_row) give pixel()'s floats bit for bit: random
  * slopes, slopes whose value sits on a half level (where the float guess
  * is moved), flat, vertical (inf), nodata (NaN), for several lights. */
@@ -664,6 +720,7 @@ int main(void)
 	case_default_scales();
 	case_methods();
 	case_exaggerated_terms();
+	case_detail_rows();
 	case_kernel();
 	case_reflect();
 	case_blur();
