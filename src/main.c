@@ -129,16 +129,24 @@ static bool composed(struct sink *s, const float *c, size_t stride,
 	return true;
 }
 
+/* A block composed and encoded (block_sink), then written (block_flush):
+ * the render's job.block_sink and job.block_flush. */
 static int block_sink(void *data, int x, int y, int w, int h,
                       const float *c, size_t stride, size_t plane)
 {
 	struct sink *s = data;
 	if (compose_is_identity(s->compose))
-		return output_write_block(s->out, x, y, w, h, c, stride, plane);
+		return output_put_block(s->out, x, y, w, h, c, stride, plane);
 	if (!composed(s, c, stride, plane, w, h))
 		return -1;
-	return output_write_block(s->out, x, y, w, h, s->scratch, (size_t)w,
-	                          (size_t)w * (size_t)h);
+	return output_put_block(s->out, x, y, w, h, s->scratch, (size_t)w,
+	                        (size_t)w * (size_t)h);
+}
+
+static int block_flush(void *data)
+{
+	struct sink *s = data;
+	return output_flush(s->out);
 }
 
 /* Rows averaged down (-outsize, -tr): each full-resolution row composed,
@@ -271,6 +279,7 @@ static void make_job(const struct options *o, struct dem *d,
 	if (job->mem_limit < o->mem_limit / 2) /* small limits: tiles first */
 		job->mem_limit = o->mem_limit / 2;
 	job->block_sink = block_sink;
+	job->block_flush = block_flush;
 	job->holes = d->has_nodata;
 	struct shade_params *p = &job->shade;
 	shade_light(o->azimuth, o->altitude, p->l);

@@ -42,6 +42,11 @@ struct output {
 	size_t band_cap;
 	int band_y, band_h;
 	long band_filled;      /* pixels of the band received */
+	/* What output_put_block() encoded and output_flush() writes: a
+	 * block from TILE at (X, Y), W x H (direct), or the whole band of
+	 * rows from BAND at row Y, H high. */
+	enum { PUT_NONE, PUT_TILE, PUT_ROWS } put;
+	int put_x, put_y, put_w, put_h;
 };
 
 bool output_is_exr(const char *format)
@@ -512,8 +517,8 @@ int output_write_row(struct output *o, int y, const float *c, size_t plane)
 
 /* A tiled dataset takes any block as it comes: GDAL keeps its blocks
  * until they are written whole (render tiles are cut on block edges). */
-static int write_direct(struct output *o, int x, int y, int w, int h,
-                        const float *c, size_t stride, size_t plane)
+static int put_direct(struct output *o, int x, int y, int w, int h,
+                      const float *c, size_t stride, size_t plane)
 {
 	int tb = o->tb, nb = o->spec.nbands;
 	size_t tplane = (size_t)w * (size_t)h * (size_t)tb;
@@ -531,10 +536,22 @@ static int write_direct(struct output *o, int x, int y, int w, int h,
 			encode(o, &o->spec.bands[k],
 			       c + (size_t)k * plane + (size_t)r * stride, w,
 			       o->tile + (size_t)k * tplane + (size_t)r * w * (size_t)tb);
+	o->put = PUT_TILE;
+	o->put_x = x;
+	o->put_y = y;
+	o->put_w = w;
+	o->put_h = h;
+	return 0;
+}
+
+static int write_direct(struct output *o)
+{
+	int tb = o->tb, nb = o->spec.nbands, w = o->put_w, h = o->put_h;
+	size_t tplane = (size_t)w * (size_t)h * (size_t)tb;
 	CPLErrorReset();
-	if (GDALDatasetRasterIO(o->ds, GF_Write, x, y, w, h, o->tile, w, h,
-	                        o->spec.type, nb, NULL, tb, (GSpacing)w * tb,
-	                        (GSpacing)tplane) != CE_None) {
+	if (GDALDatasetRasterIO(o->ds, GF_Write, o->put_x, o->put_y, w, h,
+	                        o->tile, w, h, o->spec.type, nb, NULL, tb,
+	                        (GSpacing)w * tb, (GSpacing)tplane) != CE_None) {
 		error_set("%s: write error: %s", o->spec.path,
 		          gdal_reason("I/O error"));
 		return -1;
@@ -548,11 +565,15 @@ void output_blocks(const struct output *o, int *bw, int *bh)
 	*bh = o->direct ? o->block_h : 0;
 }
 
-int output_write_block(struct output *o, int x, int y, int w, int h,
-                       const float *c, size_t stride, size_t plane)
+int output_put_block(struct output *o, int x, int y, int w, int h,
+                     const float *c, size_t stride, size_t plane)
 {
+	if (o->put != PUT_NONE) {
+		error_set("internal: a block put before the last was written");
+		return -1;
+	}
 	if (o->direct)
-		return write_direct(o, x, y, w, h, c, stride, plane);
+		return put_direct(o, x, y, w, h, c, stride, plane);
 	int tb = o->tb, W = o->spec.width, nb = o->spec.nbands;
 	size_t bplane = (size_t)W * (size_t)h * (size_t)tb;
 	if (o->band_filled == 0) {
@@ -584,7 +605,28 @@ int output_write_block(struct output *o, int x, int y, int w, int h,
 	if (o->band_filled < (long)W * h)
 		return 0;
 	o->band_filled = 0;
-	return write_rows(o, y, h, o->band);
+	o->put = PUT_ROWS;
+	o->put_y = y;
+	o->put_h = h;
+	return 0;
+}
+
+int output_flush(struct output *o)
+{
+	int rc = o->put == PUT_TILE   ? write_direct(o)
+	       : o->put == PUT_ROWS ? write_rows(o, o->put_y, o->put_h, o->band)
+	                            : 0;
+	if (rc == 0)
+		o->put = PUT_NONE;
+	return rc;
+}
+
+int output_write_block(struct output *o, int x, int y, int w, int h,
+                       const float *c, size_t stride, size_t plane)
+{
+	if (output_put_block(o, x, y, w, h, c, stride, plane) < 0)
+		return -1;
+	return output_flush(o);
 }
 
 /* The stage, once copied or on failure. */
@@ -653,6 +695,10 @@ static int exr_commit(struct output *o)
 int output_commit(struct output *o)
 {
 	int rc = -1;
+	if (output_flush(o) < 0) {   /* a block put and not yet written */
+		output_abort(o);
+		return -1;
+	}
 	if (o->exr) {
 		rc = exr_commit(o);
 		goto cleanup;

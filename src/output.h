@@ -66,6 +66,13 @@ int output_write_row(struct output *o, int y, const float *c, size_t plane);
  * band is whole, then written as whole rows, in order. */
 int output_write_block(struct output *o, int x, int y, int w, int h,
                        const float *c, size_t stride, size_t plane);
+/* output_write_block() in two steps: the block encoded (C may be reused
+ * on return), then, with output_flush(), written.  A block put must be
+ * flushed before the next is put; a failed flush keeps its block, so
+ * that it may be tried again.  output_flush() with nothing put is 0. */
+int output_put_block(struct output *o, int x, int y, int w, int h,
+                     const float *c, size_t stride, size_t plane);
+int output_flush(struct output *o);
 /* The output's blocks (BW x BH pixels) when it is tiled and takes
  * blocks directly, or 0 x 0 when it needs bands of whole rows.  Render
  * tiles cut on block edges complete whole blocks, which GDAL writes once. */

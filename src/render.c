@@ -1178,9 +1178,12 @@ void render_plan(const struct render_job *job, struct tiles *t)
 	           job->block_sink ? job->align_h : 0, t);
 }
 
-/* A tile's core planes for the job's block sink.  Single-scale methods
- * write it behind the render, with the next read and before it, so that
- * the input and the output are still used by one thread at a time. */
+/* A tile's write: its core planes (BAND) for the job's block sink and
+ * then its flush, or (BAND NULL, FLUSH) only the flush of a tile the sink
+ * has taken in.  Tiles are written behind the render, with the next read
+ * and before it, so that the input and the output are still used by one
+ * thread at a time: single-scale methods from a second band, multiscale
+ * ones (which have no room for one) as the flush of the tile before. */
 struct tile_write {
 	const struct render_job *job;
 	void *data;
@@ -1188,7 +1191,14 @@ struct tile_write {
 	const float *band;
 	size_t stride, plane;
 	int rc;
+	bool flush;
 };
+
+/* Whether T has a write to make. */
+static bool tile_write_set(const struct tile_write *t)
+{
+	return t->band || t->flush;
+}
 
 /* The heights of the next tile's region, read while a tile renders (and,
  * for single-scale methods, the tile before written first): on a thread
@@ -1197,7 +1207,7 @@ struct tile_write {
  * the input then, so its GDAL handle is used by one thread at a time. */
 struct prefetch {
 	struct region r;       /* the next region: its grid, its own heights */
-	struct tile_write w;   /* written before the read, when w.band */
+	struct tile_write w;   /* written before the read, when set */
 	bool in_team;          /* as side work (else on a thread) */
 	pthread_t thread;
 	struct team_side side;
@@ -1211,9 +1221,17 @@ struct prefetch {
 
 static int tile_write_run(struct tile_write *t)
 {
+	const struct render_job *j = t->job;
 	double t0 = timing_now();
-	t->rc = t->job->block_sink(t->data, t->x, t->y, t->w, t->h, t->band,
-	                           t->stride, t->plane);
+	t->rc = t->band ? j->block_sink(t->data, t->x, t->y, t->w, t->h, t->band,
+	                                t->stride, t->plane)
+	                : 0;
+	if (t->rc == 0 && j->block_flush) {
+		/* taken in: what is left, or to try again, is the flush */
+		t->band = NULL;
+		t->flush = true;
+		t->rc = j->block_flush(t->data);
+	}
 	timing_add(TIMING_WRITE, t0);
 	return t->rc;
 }
@@ -1222,7 +1240,8 @@ static int tile_write_run(struct tile_write *t)
  * pieces of READ_PIECE padded rows. */
 static int prefetch_pieces(const struct prefetch *p)
 {
-	return (p->w.band ? 1 : 0) + (p->r.g.h + 2 + READ_PIECE - 1) / READ_PIECE;
+	return (tile_write_set(&p->w) ? 1 : 0) +
+	       (p->r.g.h + 2 + READ_PIECE - 1) / READ_PIECE;
 }
 
 /* Piece K of prefetch_pieces(): 0, or -1 when a read failed (a write
@@ -1230,7 +1249,7 @@ static int prefetch_pieces(const struct prefetch *p)
 static int prefetch_piece(void *arg, int k)
 {
 	struct prefetch *p = arg;
-	if (p->w.band && k-- == 0) {
+	if (tile_write_set(&p->w) && k-- == 0) {
 		tile_write_run(&p->w);
 		return 0;
 	}
@@ -1245,7 +1264,7 @@ static int prefetch_piece(void *arg, int k)
 static void *prefetch_main(void *arg)
 {
 	struct prefetch *p = arg;
-	if (p->w.band)
+	if (tile_write_set(&p->w))
 		tile_write_run(&p->w);
 	p->rc = region_read(&p->r);
 	return NULL;
@@ -1308,10 +1327,11 @@ static void prefetch_join(struct prefetch *p)
 static int prefetch_written(struct prefetch *p)
 {
 	prefetch_join(p);
-	if (!p->w.band)
+	if (!tile_write_set(&p->w))
 		return 0;
 	int rc = p->w.rc == 0 ? 0 : tile_write_run(&p->w);
 	p->w.band = NULL;
+	p->w.flush = false;
 	return rc;
 }
 
@@ -1352,9 +1372,11 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	 * heights to the end; into the same buffer for multiscale ones, once
 	 * their finest field is made (heights_done()). */
 	bool share = j.method->multiscale, ahead = t.nx * t.ny > 1;
-	/* Single-scale methods write each tile while the next renders, with
-	 * the read ahead, from a second band (tile_write). */
+	/* Each tile is written while the next renders, with the read ahead
+	 * (tile_write): single-scale methods' from a second band, multiscale
+	 * ones' (LATER) taken in by the sink at once and flushed there. */
 	bool behind = !share && ahead && j.block_sink;
+	bool later = share && ahead && j.block_sink && j.block_flush;
 	float *back = behind ? mem_alloc(sizeof(float) * bplane * planes_of(&j).n)
 	                     : NULL;
 	struct tile_write pending = { 0 };
@@ -1400,15 +1422,18 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 					r.next = &pf;
 					r.next_x0 = rx0;
 					r.next_y0 = ry0;
+					pf.w = pending;     /* the tile before's flush */
+					pending.flush = false;
 				} else {
 					pf.w = pending;     /* the tile before, if behind */
 					pending.band = NULL;
 					prefetch_start(&pf, rx0, ry0);
 				}
-			} else if (pending.band) {  /* the last tile: nothing to read */
+			} else if (tile_write_set(&pending)) { /* the last: no read */
 				if (tile_write_run(&pending) < 0)
 					goto cleanup;
 				pending.band = NULL;
+				pending.flush = false;
 			}
 			float *dst = j.block_sink ? band : band + (cx0 - wx);
 			int c = j.method->multiscale
@@ -1425,12 +1450,24 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 				goto cleanup;
 			}
 			struct tile_write done = { &j, data, cx0 - wx, cy0 - wy, cw, ch,
-			                           band, bw, bplane, 1 };
+			                           band, bw, bplane, 1, false };
 			if (behind) {
 				pending = done;
 				float *b = band;
 				band = back;
 				back = b;
+			} else if (later) {
+				/* the tile before written, then this one taken in */
+				if (prefetch_written(&pf) < 0)
+					goto cleanup;
+				double t0 = timing_now();
+				int c = j.block_sink(data, done.x, done.y, cw, ch, band, bw,
+				                     bplane);
+				timing_add(TIMING_WRITE, t0);
+				if (c < 0)
+					goto cleanup;
+				pending = (struct tile_write){ .job = &j, .data = data,
+				                               .rc = 1, .flush = true };
 			} else {
 				prefetch_join(&pf);     /* before the output is written */
 				if (j.block_sink && tile_write_run(&done) < 0)
@@ -1447,7 +1484,7 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 		timing_add(TIMING_WRITE, t0);
 	}
 	if (prefetch_written(&pf) < 0 ||
-	    (pending.band && tile_write_run(&pending) < 0))
+	    (tile_write_set(&pending) && tile_write_run(&pending) < 0))
 		goto cleanup;
 	rc = 0;
 	if (job->steepest)

@@ -27,9 +27,13 @@ typedef int (*render_sink)(void *data, int y, const float *c, size_t plane);
 
 /* Receives the W x H block at (X, Y) of the window (rows STRIDE floats
  * apart, plane K at C + K * PLANE), tile by tile: left to right within a
- * band of tiles, bands top to bottom.  0 or -1. */
+ * band of tiles, bands top to bottom.  0 or -1.  With a flush, the sink
+ * only takes the block in (C may be reused on return), and the flush,
+ * called before the next block, writes it: possibly on another thread,
+ * while the render goes on (one call at a time, in order). */
 typedef int (*render_block_sink)(void *data, int x, int y, int w, int h,
                                  const float *c, size_t stride, size_t plane);
+typedef int (*render_block_flush)(void *data);
 
 struct render_job {
 	int w, h;                  /* the raster */
@@ -85,6 +89,7 @@ struct render_job {
 	 * (render_run() gives 1). */
 	double steep_limit;
 	render_block_sink block_sink;
+	render_block_flush block_flush;   /* or NULL: the sink writes */
 	double band_bytes, tile_bytes;
 	int align_w, align_h;
 };

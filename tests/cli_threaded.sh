@@ -58,22 +58,26 @@ same "--focus" -n 5 --focus "$centre" -- tif
 same "--smooth exact" -n 5 --smooth exact -- tif
 
 # a write error on the thread that writes behind the render (a file size
-# limit, its signal ignored): reported, exit status 1, no file left.  Not
-# under ThreadSanitizer, whose runtime dies of the limit itself.
+# limit, its signal ignored), single-scale (a second band) and multiscale
+# (the flush of the tile before): reported, exit status 1, no file left.
+# Not under ThreadSanitizer, whose runtime dies of the limit itself.
 if [ -n "${TSAN_EXSHADE:-}" ]; then
 	echo "# skipped under ThreadSanitizer: the write error under a file size limit"
 else
-	rc=0
-	( trap '' XFSZ; ulimit -f 100; GDAL_CACHEMAX=1 "$EXSHADE" -q --threads 2 \
-		--mem-limit 16M -m lambert "$dem" "$WORK/limit.tif" ) 2> "$WORK/err" ||
-		rc=$?
-	if [ "$rc" = 1 ] && grep -q "limit.tif: write error" "$WORK/err" &&
-	   [ ! -e "$WORK/limit.tif" ] &&
-	   ! ls "$WORK"/.exshade-* > /dev/null 2>&1; then
-		ok "a write error behind the render: reported, status 1, no file left"
-	else
-		bad "write error: status $rc, $(cat "$WORK/err"), $(ls -a "$WORK")"
-	fi
+	for m in "-m lambert" "-n 5"; do
+		rc=0
+		# shellcheck disable=SC2086
+		( trap '' XFSZ; ulimit -f 100; GDAL_CACHEMAX=1 "$EXSHADE" -q \
+			--threads 2 --mem-limit 16M $m "$dem" "$WORK/limit.tif" ) \
+			2> "$WORK/err" || rc=$?
+		if [ "$rc" = 1 ] && grep -q "limit.tif: write error" "$WORK/err" &&
+		   [ ! -e "$WORK/limit.tif" ] &&
+		   ! ls "$WORK"/.exshade-* > /dev/null 2>&1; then
+			ok "$m: a write error behind the render: reported, status 1, no file left"
+		else
+			bad "$m: write error: status $rc, $(cat "$WORK/err"), $(ls -a "$WORK")"
+		fi
+	done
 fi
 
 # standard output, through the stage
