@@ -89,9 +89,11 @@ detail_cell(float p0, float q0, float az0, float p1, float q1, float az1,
  * the three are independent, so the square roots and divisions of the
  * first and third steps run beside the multiplications of the second
  * (one step per loop over a block, as before, left the divider idle in
- * the second).  Each cell's floats are the same either way.  A block's
- * data between the steps: */
-#define DETAIL_BLOCK 256
+ * the second).  Each cell's floats are the same either way.  Blocks of
+ * 64 cells rather than 256: the pipeline needs three, and rows of 512
+ * cells took 1.06 against 1.19 ns a cell in cache (rows of 2048 the
+ * same).  A block's data between the steps: */
+#define DETAIL_BLOCK 64
 
 struct detail_block {
 	float inv[DETAIL_BLOCK], num[DETAIL_BLOCK], den2[DETAIL_BLOCK];

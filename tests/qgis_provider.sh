@@ -55,8 +55,11 @@ same "sample, explicit defaults pass nothing" "$S" shade \
 	"METHOD=exaggerated AZIMUTH=315 ALTITUDE=45 ZFACTOR=1 SCALE=0 SCALES=0 POWER=-0.5 SIGMA=1 CONTRAST=1 SMOOTH=pyramid PRINCIPAL=0 OUTPUT_TYPE=Byte BAND=1 ALG=Horn" ""
 
 if [ -d "$SHARED_DATA" ]; then
-	N43="$SHARED_DATA/n43.tif"
-	LUX="$SHARED_DATA/terra_elev_luxembourg.tif"
+	# copies, as for the sample: QGIS wrote n43.tif.aux.xml into the
+	# shared folder
+	cp "$SHARED_DATA/n43.tif" "$SHARED_DATA/terra_elev_luxembourg.tif" "$WORK/"
+	N43="$WORK/n43.tif"
+	LUX="$WORK/terra_elev_luxembourg.tif"
 	same "n43 (degrees), defaults" "$N43" shade "" ""
 	same "n43, every shading option" "$N43" shade \
 		"AZIMUTH=280.5 ALTITUDE=35 ZFACTOR=2 EXAGGERATION=12 SCALES=6 POWER=-1 SIGMA=1.5 CONTRAST=2 SMOOTH=exact PRINCIPAL=1e-4 OUTPUT_TYPE=UInt16 CREATION_OPTIONS=COMPRESS=DEFLATE\|PREDICTOR=2" \

@@ -596,12 +596,12 @@ static void case_exaggerated_terms(void)
 
 /* The detail term over a row (blocks of cells in a pipeline of steps)
  * gives each cell the floats of the term taken for that cell alone, bit
- * for bit, at every row length that meets the blocks differently (1 to
- * 4 blocks of 256 and the cells after them), with and without weights,
- * and adds to what the sum held. */
+ * for bit, at every row length that meets the blocks differently (none
+ * to 17 whole blocks of 64, with and without cells after them), with and
+ * without weights, and adds to what the sum held. */
 static void case_detail_rows(void)
 {
-	enum { N = 1100 };
+	enum { N = 1104 };   /* the longest row, 1099, from cell 2 */
 	const struct shade_method *ex = &shade_exaggerated;
 	struct shade_params sp;
 	memset(&sp, 0, sizeof sp);
@@ -620,8 +620,8 @@ static void case_detail_rows(void)
 		w0[x] = x % 13 ? 1.0f - (x % 3) * 0.25f : 0.0f;
 		w1[x] = x % 11 ? 1.0f - (x % 4) * 0.2f : 0.0f;
 	}
-	const int lens[] = { 1, 255, 256, 257, 511, 512, 513, 767, 768, 1000,
-	                     1024, 1099 };
+	const int lens[] = { 1, 63, 64, 65, 130, 200, 255, 256, 257, 511, 512,
+	                     513, 767, 768, 1000, 1024, 1099 };
 	for (int weighted = 0; weighted < 2; weighted++) {
 		CASE_BEGIN();
 		struct field ni = { p0, q0, weighted ? w0 : NULL },
