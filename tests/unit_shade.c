@@ -526,13 +526,20 @@ static double hand_ci(const double mi[3], const double mi1[3],
 	return a * np / sqrt(pp + eps * eps);
 }
 
-static void case_exaggerated_terms(void)
+/* The light 315/45 and eps = 1e-3, every other parameter 0. */
+static struct shade_params light_nw(void)
 {
-	const struct shade_method *ex = &shade_exaggerated;
 	struct shade_params sp;
 	memset(&sp, 0, sizeof sp);
 	shade_light(315, 45, sp.l);
 	sp.eps = 1e-3;
+	return sp;
+}
+
+static void case_exaggerated_terms(void)
+{
+	const struct shade_method *ex = &shade_exaggerated;
+	struct shade_params sp = light_nw();
 	sp.b = 3;
 	sp.k[0] = 0.1;
 	sp.k[1] = 0.4;   /* the band tested: i = 1 */
@@ -603,10 +610,7 @@ static void case_detail_rows(void)
 {
 	enum { N = 1104 };   /* the longest row, 1099, from cell 2 */
 	const struct shade_method *ex = &shade_exaggerated;
-	struct shade_params sp;
-	memset(&sp, 0, sizeof sp);
-	shade_light(315, 45, sp.l);
-	sp.eps = 1e-3;
+	struct shade_params sp = light_nw();
 	sp.a = 30;
 	sp.b = 2;
 	sp.k[0] = 0.3;
