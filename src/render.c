@@ -1113,10 +1113,8 @@ cleanup:
 static double bytes_per_px(const struct render_job *job)
 {
 	/* heights (and the next tile's, read meanwhile), and the tile's core
-	 * buffers (at most the region; two for single-scale methods, which
-	 * write the one before behind the render) */
-	double bands = job->method->multiscale ? 1.0 : 2.0;
-	double common = 8.0 + (job->block_sink ? 4.0 * planes_of(job).n * bands +
+	 * buffer (at most the region) and what the sink holds of it */
+	double common = 8.0 + (job->block_sink ? 4.0 * planes_of(job).n +
 	                                         job->tile_bytes : 0.0);
 	if (!job->method->multiscale)
 		return common;
@@ -1178,30 +1176,20 @@ void render_plan(const struct render_job *job, struct tiles *t)
 	           job->block_sink ? job->align_h : 0, t);
 }
 
-/* A tile's write: its core planes (BAND) for the job's block sink and
- * then its flush, or (BAND NULL, FLUSH) only the flush of a tile the sink
- * has taken in.  Tiles are written behind the render, with the next read
- * and before it, so that the input and the output are still used by one
- * thread at a time: single-scale methods from a second band, multiscale
- * ones (which have no room for one) as the flush of the tile before. */
+/* A tile's write, behind the next tile's render: the block sink takes a
+ * finished tile in at once (its band is then free for the next one), and
+ * the flush, the write itself, is made with the next read and before it,
+ * so that the input and the output are still used by one thread at a
+ * time.  SET: a flush to make. */
 struct tile_write {
 	const struct render_job *job;
 	void *data;
-	int x, y, w, h;
-	const float *band;
-	size_t stride, plane;
 	int rc;
-	bool flush;
+	bool set;
 };
 
-/* Whether T has a write to make. */
-static bool tile_write_set(const struct tile_write *t)
-{
-	return t->band || t->flush;
-}
-
-/* The heights of the next tile's region, read while a tile renders (and,
- * for single-scale methods, the tile before written first): on a thread
+/* The heights of the next tile's region, read while a tile renders (the
+ * tile before written first): on a thread
  * of their own, or with more than one thread as side work of the
  * render's own loops (team.h), in pieces.  These are the only reads of
  * the input then, so its GDAL handle is used by one thread at a time. */
@@ -1221,17 +1209,8 @@ struct prefetch {
 
 static int tile_write_run(struct tile_write *t)
 {
-	const struct render_job *j = t->job;
 	double t0 = timing_now();
-	t->rc = t->band ? j->block_sink(t->data, t->x, t->y, t->w, t->h, t->band,
-	                                t->stride, t->plane)
-	                : 0;
-	if (t->rc == 0 && j->block_flush) {
-		/* taken in: what is left, or to try again, is the flush */
-		t->band = NULL;
-		t->flush = true;
-		t->rc = j->block_flush(t->data);
-	}
+	t->rc = t->job->block_flush(t->data);
 	timing_add(TIMING_WRITE, t0);
 	return t->rc;
 }
@@ -1240,8 +1219,7 @@ static int tile_write_run(struct tile_write *t)
  * pieces of READ_PIECE padded rows. */
 static int prefetch_pieces(const struct prefetch *p)
 {
-	return (tile_write_set(&p->w) ? 1 : 0) +
-	       (p->r.g.h + 2 + READ_PIECE - 1) / READ_PIECE;
+	return (p->w.set ? 1 : 0) + (p->r.g.h + 2 + READ_PIECE - 1) / READ_PIECE;
 }
 
 /* Piece K of prefetch_pieces(): 0, or -1 when a read failed (a write
@@ -1249,7 +1227,7 @@ static int prefetch_pieces(const struct prefetch *p)
 static int prefetch_piece(void *arg, int k)
 {
 	struct prefetch *p = arg;
-	if (tile_write_set(&p->w) && k-- == 0) {
+	if (p->w.set && k-- == 0) {
 		tile_write_run(&p->w);
 		return 0;
 	}
@@ -1264,7 +1242,7 @@ static int prefetch_piece(void *arg, int k)
 static void *prefetch_main(void *arg)
 {
 	struct prefetch *p = arg;
-	if (tile_write_set(&p->w))
+	if (p->w.set)
 		tile_write_run(&p->w);
 	p->rc = region_read(&p->r);
 	return NULL;
@@ -1327,11 +1305,10 @@ static void prefetch_join(struct prefetch *p)
 static int prefetch_written(struct prefetch *p)
 {
 	prefetch_join(p);
-	if (!tile_write_set(&p->w))
+	if (!p->w.set)
 		return 0;
 	int rc = p->w.rc == 0 ? 0 : tile_write_run(&p->w);
-	p->w.band = NULL;
-	p->w.flush = false;
+	p->w.set = false;
 	return rc;
 }
 
@@ -1372,15 +1349,9 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	 * heights to the end; into the same buffer for multiscale ones, once
 	 * their finest field is made (heights_done()). */
 	bool share = j.method->multiscale, ahead = t.nx * t.ny > 1;
-	/* Each tile is written while the next renders, with the read ahead
-	 * (tile_write): single-scale methods' from a second band, multiscale
-	 * ones' (LATER) taken in by the sink at once and flushed there. */
-	bool behind = !share && ahead && j.block_sink;
-	bool later = share && ahead && j.block_sink && j.block_flush;
-	float *back = behind ? mem_alloc(sizeof(float) * bplane * planes_of(&j).n)
-	                     : NULL;
+	/* Each tile is flushed while the next renders (tile_write). */
 	struct tile_write pending = { 0 };
-	if (!band || (behind && !back) ||
+	if (!band ||
 	    region_open(&r, &j, &t, j.holes, true) < 0 ||
 	    (ahead && region_open(&pf.r, &j, &t, j.holes, !share) < 0))
 		goto cleanup;
@@ -1409,31 +1380,27 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 			} else if (region_read(&r) < 0) {
 				goto cleanup;
 			}
-			if (prefetch_written(&pf) < 0)
-				goto cleanup;
-			/* The next tile's heights, while this one renders. */
+			/* The next tile's heights, while this one renders, after the
+			 * tile before's flush. */
 			int next = tx + 1 < t.nx ? 0 : 1, nx0 = next ? wx : cx0 + t.tw;
 			int rx0 = tiles_region_start(nx0, t.rw, t.halo, j.w),
 			    ry0 = tiles_region_start(cy0 + next * t.th, t.rh, t.halo, j.h);
 			r.next = NULL;
 			bool more = tx + 1 < t.nx || ty + 1 < t.ny;
 			if (ahead && more) {
+				pf.w = pending;
+				pending.set = false;
 				if (share) {
 					r.next = &pf;
 					r.next_x0 = rx0;
 					r.next_y0 = ry0;
-					pf.w = pending;     /* the tile before's flush */
-					pending.flush = false;
 				} else {
-					pf.w = pending;     /* the tile before, if behind */
-					pending.band = NULL;
 					prefetch_start(&pf, rx0, ry0);
 				}
-			} else if (tile_write_set(&pending)) { /* the last: no read */
+			} else if (pending.set) {   /* the last tile: no read */
 				if (tile_write_run(&pending) < 0)
 					goto cleanup;
-				pending.band = NULL;
-				pending.flush = false;
+				pending.set = false;
 			}
 			float *dst = j.block_sink ? band : band + (cx0 - wx);
 			int c = j.method->multiscale
@@ -1449,29 +1416,20 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 					*job->steepest = r.steepest;
 				goto cleanup;
 			}
-			struct tile_write done = { &j, data, cx0 - wx, cy0 - wy, cw, ch,
-			                           band, bw, bplane, 1, false };
-			if (behind) {
-				pending = done;
-				float *b = band;
-				band = back;
-				back = b;
-			} else if (later) {
-				/* the tile before written, then this one taken in */
-				if (prefetch_written(&pf) < 0)
-					goto cleanup;
+			/* The read and the tile before's flush done (the output is
+			 * used by one thread at a time), this tile taken in, to be
+			 * flushed while the next renders. */
+			if (prefetch_written(&pf) < 0)
+				goto cleanup;
+			if (j.block_sink) {
 				double t0 = timing_now();
-				int c = j.block_sink(data, done.x, done.y, cw, ch, band, bw,
-				                     bplane);
+				c = j.block_sink(data, cx0 - wx, cy0 - wy, cw, ch, band, bw,
+				                 bplane);
 				timing_add(TIMING_WRITE, t0);
 				if (c < 0)
 					goto cleanup;
-				pending = (struct tile_write){ .job = &j, .data = data,
-				                               .rc = 1, .flush = true };
-			} else {
-				prefetch_join(&pf);     /* before the output is written */
-				if (j.block_sink && tile_write_run(&done) < 0)
-					goto cleanup;
+				pending = (struct tile_write){ &j, data, 1,
+				                               j.block_flush != NULL };
 			}
 			pr.tile++;
 			if (report(&pr, 0) < 0)
@@ -1483,8 +1441,7 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 				goto cleanup;
 		timing_add(TIMING_WRITE, t0);
 	}
-	if (prefetch_written(&pf) < 0 ||
-	    (tile_write_set(&pending) && tile_write_run(&pending) < 0))
+	if (pending.set && tile_write_run(&pending) < 0)
 		goto cleanup;
 	rc = 0;
 	if (job->steepest)
@@ -1495,7 +1452,6 @@ cleanup:
 		region_close(&pf.r);
 	region_close(&r);
 	mem_release(band);
-	mem_release(back);
 	mem_drain();
 	return rc;
 }

@@ -107,56 +107,57 @@ struct detail_args {
 	float *restrict sum;
 };
 
-/* The steps over cells [X, X + M) of the row, J from 0 in the block's
- * arrays; HAS_W as in detail_row. */
-static inline __attribute__((always_inline)) void
-step_inverse(const struct detail_args *d, int has_w, int x, int m,
-             float *restrict inv)
+/* The three steps for cell X of the row; HAS_W as in detail_row. */
+static inline __attribute__((always_inline)) float
+cell_inverse(const struct detail_args *d, int has_w, int x)
 {
-	for (int j = 0; j < m; j++)
-		inv[j] = detail_inverse(d->p1[x + j], d->q1[x + j],
-		                        has_w ? d->w1[x + j] : 1.0f);
+	return detail_inverse(d->p1[x], d->q1[x], has_w ? d->w1[x] : 1.0f);
 }
 
 static inline __attribute__((always_inline)) void
-step_terms(const struct detail_args *d, int has_w, int x, int m,
-           const float *restrict inv, float *restrict num,
-           float *restrict den2)
+cell_terms(const struct detail_args *d, int has_w, int x, float inv,
+           float *num, float *den2)
+{
+	float az0 = has_w ? d->w0[x] : 1.0f, az1 = has_w ? d->w1[x] : 1.0f;
+	detail_terms(d->p0[x], d->q0[x], az0, d->p1[x], d->q1[x], az1, inv,
+	             d->lx, d->ly, d->lz, d->a, d->eps2, num, den2);
+}
+
+static inline __attribute__((always_inline)) void
+cell_sum(const struct detail_args *d, int x, float num, float den2)
+{
+	d->sum[x] += d->k * detail_clamp(num, den2);
+}
+
+/* One step over the M cells of a block from cell X (STEP 0, 1 or 2: the
+ * inverses, the terms, the sums), a loop of its own. */
+static inline __attribute__((always_inline)) void
+step_one(const struct detail_args *d, int has_w, int step, int x, int m,
+         struct detail_block *restrict b)
 {
 	for (int j = 0; j < m; j++) {
-		float az0 = has_w ? d->w0[x + j] : 1.0f,
-		      az1 = has_w ? d->w1[x + j] : 1.0f;
-		detail_terms(d->p0[x + j], d->q0[x + j], az0, d->p1[x + j],
-		             d->q1[x + j], az1, inv[j], d->lx, d->ly, d->lz, d->a,
-		             d->eps2, &num[j], &den2[j]);
+		if (step == 0)
+			b->inv[j] = cell_inverse(d, has_w, x + j);
+		else if (step == 1)
+			cell_terms(d, has_w, x + j, b->inv[j], &b->num[j], &b->den2[j]);
+		else
+			cell_sum(d, x + j, b->num[j], b->den2[j]);
 	}
 }
 
+/* One pass of the pipeline over whole blocks, in one loop: the inverses
+ * of block B2 at cell X2, the terms of B1 at X1 and the sums of B0 at
+ * X0. */
 static inline __attribute__((always_inline)) void
-step_sums(const struct detail_args *d, int x, int m,
-          const float *restrict num, const float *restrict den2)
-{
-	for (int j = 0; j < m; j++)
-		d->sum[x + j] += d->k * detail_clamp(num[j], den2[j]);
-}
-
-/* One pass of the pipeline over whole blocks: the inverses of the block
- * at cell X2 into INV2, the terms of the one at X1 (from B1's inverses,
- * into NUM1 and DEN1) and the sums of the one at X0 (from B0). */
-static inline __attribute__((always_inline)) void
-step_all(const struct detail_args *d, int has_w, int x2, float *restrict inv2,
-         int x1, const float *restrict inv1, float *restrict num1,
-         float *restrict den1, int x0, const struct detail_block *restrict b0)
+step_all(const struct detail_args *d, int has_w, int x2,
+         struct detail_block *restrict b2, int x1,
+         struct detail_block *restrict b1, int x0,
+         const struct detail_block *restrict b0)
 {
 	for (int j = 0; j < DETAIL_BLOCK; j++) {
-		inv2[j] = detail_inverse(d->p1[x2 + j], d->q1[x2 + j],
-		                         has_w ? d->w1[x2 + j] : 1.0f);
-		float az0 = has_w ? d->w0[x1 + j] : 1.0f,
-		      az1 = has_w ? d->w1[x1 + j] : 1.0f;
-		detail_terms(d->p0[x1 + j], d->q0[x1 + j], az0, d->p1[x1 + j],
-		             d->q1[x1 + j], az1, inv1[j], d->lx, d->ly, d->lz,
-		             d->a, d->eps2, &num1[j], &den1[j]);
-		d->sum[x0 + j] += d->k * detail_clamp(b0->num[j], b0->den2[j]);
+		b2->inv[j] = cell_inverse(d, has_w, x2 + j);
+		cell_terms(d, has_w, x1 + j, b1->inv[j], &b1->num[j], &b1->den2[j]);
+		cell_sum(d, x0 + j, b0->num[j], b0->den2[j]);
 	}
 }
 
@@ -178,23 +179,19 @@ detail_row(const float *restrict p0, const float *restrict q0,
 		struct detail_block *b2 = &blk[s % 3], *b1 = &blk[(s + 2) % 3],
 		                    *b0 = &blk[(s + 1) % 3];
 		if (s >= 2 && s < nb) {
-			step_all(&d, has_w, s * B, b2->inv, (s - 1) * B, b1->inv,
-			         b1->num, b1->den2, (s - 2) * B, b0);
+			step_all(&d, has_w, s * B, b2, (s - 1) * B, b1, (s - 2) * B, b0);
 			continue;
 		}
 		if (s < nb)
-			step_inverse(&d, has_w, s * B, B, b2->inv);
+			step_one(&d, has_w, 0, s * B, B, b2);
 		if (s >= 1 && s <= nb)
-			step_terms(&d, has_w, (s - 1) * B, B, b1->inv, b1->num, b1->den2);
+			step_one(&d, has_w, 1, (s - 1) * B, B, b1);
 		if (s >= 2)
-			step_sums(&d, (s - 2) * B, B, b0->num, b0->den2);
+			step_one(&d, has_w, 2, (s - 2) * B, B, b0);
 	}
 	int x = nb * B, m = n - x;
-	if (m > 0) {
-		step_inverse(&d, has_w, x, m, blk[0].inv);
-		step_terms(&d, has_w, x, m, blk[0].inv, blk[0].num, blk[0].den2);
-		step_sums(&d, x, m, blk[0].num, blk[0].den2);
-	}
+	for (int step = 0; step < 3 && m > 0; step++)
+		step_one(&d, has_w, step, x, m, &blk[0]);
 }
 
 HOT static void detail_row_w(const float *restrict p0, const float *restrict q0,

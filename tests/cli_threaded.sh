@@ -44,8 +44,8 @@ same "EXR" -n 5 -of EXR -ot Float32 -- exr
 same "AAIGrid" -n 5 -of AAIGrid -- asc
 same "-outsize" -n 7 -outsize 300 300 -- tif
 same "lambert" -m lambert -- tif
-# single-scale methods write each tile behind the next one's render (on
-# the team's reading thread): striped, COG, averaged down, 3 lights
+# single-scale methods write each tile behind the next one's render too
+# (as side work of the team): striped, COG, averaged down, 3 lights
 same "lambert, striped" -m lambert -co TILED=NO -- tif
 same "lambert, COG" -m lambert -of COG -- tif
 same "lambert, -outsize" -m lambert -outsize 300 0 -- tif
@@ -58,8 +58,8 @@ same "--focus" -n 5 --focus "$centre" -- tif
 same "--smooth exact" -n 5 --smooth exact -- tif
 
 # a write error on the thread that writes behind the render (a file size
-# limit, its signal ignored), single-scale (a second band) and multiscale
-# (the flush of the tile before): reported, exit status 1, no file left.
+# limit, its signal ignored), single-scale and multiscale: reported, exit
+# status 1, no file left.
 # Not under ThreadSanitizer, whose runtime dies of the limit itself.
 if [ -n "${TSAN_EXSHADE:-}" ]; then
 	echo "# skipped under ThreadSanitizer: the write error under a file size limit"

@@ -846,8 +846,8 @@ static long renders_differ(struct render_job *job,
 static void case_reuse(void)
 {
 	/* large enough that the halo of b = 9 (98) leaves tiles worth
-	 * cutting: at 211 x 157 every region is about the raster, and a cost
-	 * of 1 ms a tile in the planner already made it one tile */
+	 * cutting: at 211 x 157 every region is about the raster, and the
+	 * planner's cost per tile makes that one tile */
 	enum { W = 611, H = 457 };
 	static float z[W * H];
 	for (int y = 0; y < H; y++)
