@@ -9,7 +9,7 @@
  * width, so every variant makes the same floats.  The loops run over
  * blocks of four vectors whose sums stay in registers while the taps go
  * by; a block narrower than that is made cell by cell.  It defines
- * convolver_VARIANT, a struct convolver of its three loops. */
+ * convolver_VARIANT, a struct convolver of its four loops. */
 
 #define CAT_(a, b) a##_##b
 #define CAT(a, b) CAT_(a, b)
@@ -165,10 +165,69 @@ TARGET static void CAT(convolve_rows2, VARIANT)(const float *const *rows,
 	}
 }
 
+/* Four output rows along y at once, O[m] about ROWS[r + m] (ROWS: 2r + 4
+ * rows): at tap t, O[m] reads rows r + m - t and r + m + t, so the four
+ * lower rows of a tap are those of the tap before moved up by one, and
+ * one new row is loaded below them and one above the upper four.  Each
+ * row is loaded once for the four outputs, where convolve_rows2 loads it
+ * once for two.  Each cell is summed as convolve_rows sums it. */
+TARGET static void CAT(convolve_rows4, VARIANT)(const float *const *rows,
+                                                float *const *o, int n,
+                                                const float *restrict kern,
+                                                int r)
+{
+	enum { V = sizeof(VEC) / sizeof(float) };
+	const float g0 = kern[r];
+	int x = 0;
+	for (; x + V <= n; x += V) {
+		/* l[m], h[m]: the rows O[m] reads below and above its centre at
+		 * the current tap */
+		VEC l0, l1, l2, l3, h0, h1, h2, h3, a0, a1, a2, a3;
+		LOAD(l0, rows[r] + x);
+		LOAD(l1, rows[r + 1] + x);
+		LOAD(l2, rows[r + 2] + x);
+		LOAD(l3, rows[r + 3] + x);
+		a0 = g0 * l0;
+		a1 = g0 * l1;
+		a2 = g0 * l2;
+		a3 = g0 * l3;
+		h0 = l0;
+		h1 = l1;
+		h2 = l2;
+		h3 = l3;
+		for (int t = 1; t <= r; t++) {
+			const float g = kern[r + t];
+			l3 = l2;
+			l2 = l1;
+			l1 = l0;
+			LOAD(l0, rows[r - t] + x);
+			h0 = h1;
+			h1 = h2;
+			h2 = h3;
+			LOAD(h3, rows[r + 3 + t] + x);
+			a0 += g * (l0 + h0);
+			a1 += g * (l1 + h1);
+			a2 += g * (l2 + h2);
+			a3 += g * (l3 + h3);
+		}
+		memcpy(o[0] + x, &a0, sizeof a0);
+		memcpy(o[1] + x, &a1, sizeof a1);
+		memcpy(o[2] + x, &a2, sizeof a2);
+		memcpy(o[3] + x, &a3, sizeof a3);
+	}
+	for (; x < n; x++)
+		for (int m = 0; m < 4; m++) {
+			float a = g0 * rows[r + m][x];
+			for (int t = 1; t <= r; t++)
+				a += kern[r + t] * (rows[r + m - t][x] + rows[r + m + t][x]);
+			o[m][x] = a;
+		}
+}
+
 /* This width's loops, for the dispatch in gauss.c. */
 static const struct convolver CAT(convolver, VARIANT) = {
 	CAT(convolve_row, VARIANT), CAT(convolve_rows, VARIANT),
-	CAT(convolve_rows2, VARIANT),
+	CAT(convolve_rows2, VARIANT), CAT(convolve_rows4, VARIANT),
 };
 
 #undef LOAD

@@ -103,6 +103,9 @@ struct convolver {
 	void (*rows2)(const float *const *rows, float *restrict o0,
 	              float *restrict o1, int n, const float *restrict kern,
 	              int r);
+	/* four: O[m] about ROWS[r + m] (2r + 4 rows) */
+	void (*rows4)(const float *const *rows, float *const *o, int n,
+	              const float *restrict kern, int r);
 };
 
 typedef float vf4 __attribute__((vector_size(16)));
@@ -172,15 +175,19 @@ static void x_pass_row(const struct convolver *cv, const float *in,
 		cv->row(pad + rx + xr, o + xr, nw - xr, kx->k, rx);
 }
 
-/* A work item is a run of output rows, made top to bottom, two at a
- * time: the x pass of each input row goes into a ring of 2r + 2 rows,
+/* A work item is a run of output rows, made top to bottom, four at a
+ * time: the x pass of each input row goes into a ring of 2r + 4 rows,
  * once, and the y pass reads the ring while it is in cache; no
  * raster-sized scratch is needed.  Runs of at most RUN_MAX rows, fewer
  * where that leaves too few items to share among the threads (the floats
  * are the same either way).  128 rather than 256: the rows a run makes
  * are still in cache when rows_done shades them (b = 9 on 8192^2 with 2
  * threads, best and median of 6 runs: 1.92 and 2.09 s against 2.21 and
- * 2.33 s; b = 13, of 5: 2.83 and 3.04 s against 2.90 and 3.24 s). */
+ * 2.33 s; b = 13, of 5: 2.83 and 3.04 s against 2.90 and 3.24 s).
+ * Four rows at a time rather than two (convolve_rows4 loads each ring row
+ * once for four outputs): b = 9, medians of 8 and of 6 alternated runs,
+ * 1.32 and 1.38 s against 1.375 and 1.42 s; b = 13, of 6 and of 8, 1.96
+ * and 2.06 s against 1.955 and 2.16 s. */
 #define RUN_MAX 128
 #define RUN_MIN 32
 
@@ -218,8 +225,8 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 	int items_per_run = done ? 1 : np, planes_per_item = done ? np : 1;
 	long run = (long)nh * items_per_run / (4L * nt);
 	run = run > RUN_MAX ? RUN_MAX : run < RUN_MIN ? RUN_MIN : run;
-	/* the ring holds the 2r + 2 rows two output rows read */
-	int nruns = (int)((nh + run - 1) / run), ring = 2 * r + 2;
+	/* the ring holds the 2r + 4 rows four output rows read */
+	int nruns = (int)((nh + run - 1) / run), ring = 2 * r + 4;
 	/* Each thread's ring and padded row, in one buffer of the pool: made
 	 * once per run, not faulted in afresh at every call. */
 	size_t rs = ring_stride(nw);
@@ -264,17 +271,22 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 #define SLOT(t) (buf + (size_t)(((t) - y0 + r) % ring) * rs)
 				for (int t = y0 - r; t < y0 + r; t++)
 					x_pass_row(cv, in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
-				for (int y = y0; y < y1; y += 2) {
+				for (int y = y0, m; y < y1; y += m) {
 					float *o = out + (size_t)(y - oy) * ostride + (xa - ox);
-					bool pair = y + 1 < y1;
-					for (int t = y + r; t <= y + r + pair; t++)
+					m = y1 - y >= 4 ? 4 : y1 - y >= 2 ? 2 : 1;
+					for (int t = y + r; t < y + r + m; t++)
 						x_pass_row(cv, in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
-					for (int k = 0; k < 2 * r + 1 + pair; k++)
+					for (int k = 0; k < 2 * r + m; k++)
 						rows[k] = SLOT(y - r + k);
-					if (pair)
+					if (m == 4) {
+						float *const os[4] = { o, o + ostride, o + 2 * ostride,
+							                   o + 3 * ostride };
+						cv->rows4(rows, os, nw, ky->k, r);
+					} else if (m == 2) {
 						cv->rows2(rows, o, o + ostride, nw, ky->k, r);
-					else
+					} else {
 						cv->rows(rows, o, nw, ky->k, r);
+					}
 				}
 #undef SLOT
 			}

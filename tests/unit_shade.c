@@ -435,6 +435,61 @@ static void case_blur(void)
 	free(kern);
 }
 
+/* The blur's floats, bit for bit: each cell of the x pass and then of
+ * the y pass summed as g0 c + g1 (lo + hi) + g2 (lo + hi) ..., in float,
+ * left to right, with mirrored indices.  Heights of 9 to 44 rows with
+ * runs of 32 give every count of rows left over after the blocks of four
+ * the y pass makes (and runs of 4 to 15 rows); widths past a whole
+ * number of vectors give the cells made one at a time. */
+static void case_blur_bits(void)
+{
+	enum { W = 157, HMAX = 44 };
+	static float in[W * HMAX], out[W * HMAX], xp[W * HMAX];
+	for (int k = 0; k < W * HMAX; k++)
+		in[k] = (float)sin(0.37 * k) * 100.0f + (float)(k % 13);
+	const double sig[2] = { 1.0, 2.3 };
+	for (int s = 0; s < 2; s++) {
+		CASE_BEGIN();
+		int bad = 0, cells = 0;
+		for (int h = 9; h <= HMAX; h++) {
+			struct gauss kx, ky;
+			CHECK_INT(gauss_make(sig[s], W, &kx), 0);
+			CHECK_INT(gauss_make(sig[s], h, &ky), 0);
+			CHECK_INT(gauss_blur(in, out, &(struct grid){ W, h, 0, 0, W, h, NULL },
+			                     NULL, &kx, &ky), 0);
+			const float *k = kx.k;
+			int r = kx.r;
+			for (int y = 0; y < h; y++)
+				for (int x = 0; x < W; x++) {
+					const float *row = in + (size_t)y * W;
+					float a = k[r] * row[x];
+					for (int t = 1; t <= r; t++)
+						a += k[r + t] * (row[gauss_reflect(x - t, W)] +
+						                 row[gauss_reflect(x + t, W)]);
+					xp[y * W + x] = a;
+				}
+			const float *ks = ky.k;   /* folded where the kernel is wider */
+			int rs = ky.r;
+			for (int y = 0; y < h; y++)
+				for (int x = 0; x < W; x++) {
+					float a = ks[rs] * xp[y * W + x];
+					for (int t = 1; t <= rs; t++)
+						a += ks[rs + t] * (xp[gauss_reflect(y - t, h) * W + x] +
+						                   xp[gauss_reflect(y + t, h) * W + x]);
+					float o = out[y * W + x];
+					bad += memcmp(&a, &o, sizeof a) != 0;
+					cells++;
+				}
+			gauss_free(&kx);
+			gauss_free(&ky);
+		}
+		CHECK_INT(bad, 0);
+		CHECK_INT(cells, W * (9 + HMAX) * (HMAX - 8) / 2);
+		CASE_END("gauss_blur %d x 9..%d, sigma %g: every cell bit for bit the "
+		         "x then y pass summed tap by tap in float", W, HMAX, sig[s]);
+	}
+}
+
 /* Round on the ground (method.md 3b): each row its own widths, the rows
  * around it along y, then the row along x; against the direct sum, and a
  * region of the raster gives the whole raster's floats where its kernels
@@ -728,6 +783,7 @@ int main(void)
 	case_kernel();
 	case_reflect();
 	case_blur();
+	case_blur_bits();
 	case_pixel_rows();
 	case_blur_rows();
 	return unit_exit();
