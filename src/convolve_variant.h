@@ -9,7 +9,7 @@
  * width, so every variant makes the same floats.  The loops run over
  * blocks of four vectors whose sums stay in registers while the taps go
  * by; a block narrower than that is made cell by cell.  It defines
- * convolver_VARIANT, a struct convolver of its four loops. */
+ * convolver_VARIANT, a struct convolver of its three loops. */
 
 #define CAT_(a, b) a##_##b
 #define CAT(a, b) CAT_(a, b)
@@ -106,71 +106,13 @@ TARGET static void CAT(convolve_rows, VARIANT)(const float *const *rows,
 	BLOCKS(rows, rows[r], out, n, kern, r);
 }
 
-/* Two output rows along y at once, O0 about ROWS[r] and O1 about
- * ROWS[r + 1] (ROWS: 2r + 2 row pointers): each row read serves both,
- * the row loaded for one tap of O0 being the one O1 reads at the next,
- * so the pass loads each row once instead of twice.  Each cell is summed
- * as convolve_rows sums it. */
-TARGET static void CAT(convolve_rows2, VARIANT)(const float *const *rows,
-                                                float *restrict o0,
-                                                float *restrict o1, int n,
-                                                const float *restrict kern,
-                                                int r)
-{
-	enum { V = sizeof(VEC) / sizeof(float) };
-	const float g0 = kern[r];
-	int x = 0;
-	for (; x + 2 * V <= n; x += 2 * V) {
-		/* l*: the row y - t + 1 (O1's lower row at tap t), h*: y + t (O0's
-		 * upper row at tap t), both read at the tap before */
-		VEC a0, a1, b0, b1, l0, l1, h0, h1, nl, nh;
-		LOAD(l0, rows[r] + x);
-		LOAD(l1, rows[r] + x + V);
-		LOAD(h0, rows[r + 1] + x);
-		LOAD(h1, rows[r + 1] + x + V);
-		a0 = g0 * l0;
-		a1 = g0 * l1;
-		b0 = g0 * h0;
-		b1 = g0 * h1;
-		for (int t = 1; t <= r; t++) {
-			const float g = kern[r + t];
-			const float *lo = rows[r - t] + x, *hi = rows[r + 1 + t] + x;
-			/* one vector at a time, so that few are live at once */
-#define TAP2(a, b, l, h, k)                                                  \
-	do {                                                                     \
-		LOAD(nl, lo + (k) * V);                                              \
-		LOAD(nh, hi + (k) * V);                                              \
-		a += g * (nl + h);                                                   \
-		b += g * (l + nh);                                                   \
-		l = nl;                                                              \
-		h = nh;                                                              \
-	} while (0)
-			TAP2(a0, b0, l0, h0, 0);
-			TAP2(a1, b1, l1, h1, 1);
-#undef TAP2
-		}
-		memcpy(o0 + x, &a0, sizeof a0);
-		memcpy(o0 + x + V, &a1, sizeof a1);
-		memcpy(o1 + x, &b0, sizeof b0);
-		memcpy(o1 + x + V, &b1, sizeof b1);
-	}
-	for (; x < n; x++) {
-		float a = g0 * rows[r][x], c = g0 * rows[r + 1][x];
-		for (int t = 1; t <= r; t++) {
-			a += kern[r + t] * (rows[r - t][x] + rows[r + t][x]);
-			c += kern[r + t] * (rows[r + 1 - t][x] + rows[r + 1 + t][x]);
-		}
-		o0[x] = a;
-		o1[x] = c;
-	}
-}
-
 /* Four output rows along y at once, O[m] about ROWS[r + m] (ROWS: 2r + 4
  * rows): at tap t, O[m] reads rows r + m - t and r + m + t, so the four
  * lower rows of a tap are those of the tap before moved up by one, and
  * one new row is loaded below them and one above the upper four.  Each
- * row is loaded once for the four outputs, where convolve_rows2 loads it
- * once for two.  Each cell is summed as convolve_rows sums it. */
+ * row is loaded once for the four outputs (two output rows at a time
+ * loaded it once for two).  Each cell is summed as convolve_rows sums
+ * it; the cells past the last whole vector are BLOCK's, one by one. */
 TARGET static void CAT(convolve_rows4, VARIANT)(const float *const *rows,
                                                 float *const *o, int n,
                                                 const float *restrict kern,
@@ -215,19 +157,16 @@ TARGET static void CAT(convolve_rows4, VARIANT)(const float *const *rows,
 		memcpy(o[2] + x, &a2, sizeof a2);
 		memcpy(o[3] + x, &a3, sizeof a3);
 	}
-	for (; x < n; x++)
-		for (int m = 0; m < 4; m++) {
-			float a = g0 * rows[r + m][x];
-			for (int t = 1; t <= r; t++)
-				a += kern[r + t] * (rows[r + m - t][x] + rows[r + m + t][x]);
-			o[m][x] = a;
-		}
+	if (x < n)
+		for (int m = 0; m < 4; m++)
+			BLOCK(rows + m, (size_t)x, rows[r + m] + x, o[m] + x, n - x, kern,
+			      r);
 }
 
 /* This width's loops, for the dispatch in gauss.c. */
 static const struct convolver CAT(convolver, VARIANT) = {
 	CAT(convolve_row, VARIANT), CAT(convolve_rows, VARIANT),
-	CAT(convolve_rows2, VARIANT), CAT(convolve_rows4, VARIANT),
+	CAT(convolve_rows4, VARIANT),
 };
 
 #undef LOAD

@@ -99,10 +99,6 @@ struct convolver {
 	/* one output row along y: OUT = sum_t k[t] ROWS[t] (2r + 1 rows) */
 	void (*rows)(const float *const *rows, float *restrict out, int n,
 	             const float *restrict kern, int r);
-	/* two: O0 about ROWS[r], O1 about ROWS[r + 1] (2r + 2 rows) */
-	void (*rows2)(const float *const *rows, float *restrict o0,
-	              float *restrict o1, int n, const float *restrict kern,
-	              int r);
 	/* four: O[m] about ROWS[r + m] (2r + 4 rows) */
 	void (*rows4)(const float *const *rows, float *const *o, int n,
 	              const float *restrict kern, int r);
@@ -273,7 +269,7 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 					x_pass_row(cv, in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
 				for (int y = y0, m; y < y1; y += m) {
 					float *o = out + (size_t)(y - oy) * ostride + (xa - ox);
-					m = y1 - y >= 4 ? 4 : y1 - y >= 2 ? 2 : 1;
+					m = y1 - y >= 4 ? 4 : 1;  /* the last rows of a run singly */
 					for (int t = y + r; t < y + r + m; t++)
 						x_pass_row(cv, in, g, t, xa, nw, kx, xl, xr, pad, SLOT(t));
 					for (int k = 0; k < 2 * r + m; k++)
@@ -282,8 +278,6 @@ int gauss_blur_into(const float *const *ins, float *const *outs, int np,
 						float *const os[4] = { o, o + ostride, o + 2 * ostride,
 							                   o + 3 * ostride };
 						cv->rows4(rows, os, nw, ky->k, r);
-					} else if (m == 2) {
-						cv->rows2(rows, o, o + ostride, nw, ky->k, r);
 					} else {
 						cv->rows(rows, o, nw, ky->k, r);
 					}

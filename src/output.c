@@ -511,8 +511,10 @@ static int write_rows(struct output *o, int y, int h, void *data)
 
 int output_write_row(struct output *o, int y, const float *c, size_t plane)
 {
-	return output_write_block(o, 0, y, o->spec.width, 1, c,
-	                          (size_t)o->spec.width, plane);
+	if (output_put_block(o, 0, y, o->spec.width, 1, c, (size_t)o->spec.width,
+	                     plane) < 0)
+		return -1;
+	return output_flush(o);
 }
 
 /* A tiled dataset takes any block as it comes: GDAL keeps its blocks
@@ -619,14 +621,6 @@ int output_flush(struct output *o)
 	if (rc == 0)
 		o->put = PUT_NONE;
 	return rc;
-}
-
-int output_write_block(struct output *o, int x, int y, int w, int h,
-                       const float *c, size_t stride, size_t plane)
-{
-	if (output_put_block(o, x, y, w, h, c, stride, plane) < 0)
-		return -1;
-	return output_flush(o);
 }
 
 /* The stage, once copied or on failure. */

@@ -60,16 +60,15 @@ GDALDriverH output_driver(const char *format);
 struct output *output_open(const struct output_spec *spec);
 /* Row Y: band K's values at C + K * PLANE. */
 int output_write_row(struct output *o, int y, const float *c, size_t plane);
-/* A W x H block at (X, Y), rows STRIDE apart, band K at C + K * PLANE.
- * A tiled output (output_blocks()) takes blocks as they come; else the
- * blocks of one band of rows (same Y and H) are kept, encoded, until the
- * band is whole, then written as whole rows, in order. */
-int output_write_block(struct output *o, int x, int y, int w, int h,
-                       const float *c, size_t stride, size_t plane);
-/* output_write_block() in two steps: the block encoded (C may be reused
- * on return), then, with output_flush(), written.  A block put must be
- * flushed before the next is put; a failed flush keeps its block, so
- * that it may be tried again.  output_flush() with nothing put is 0. */
+/* A W x H block at (X, Y), rows STRIDE apart, band K at C + K * PLANE,
+ * in two steps: the block encoded (C may be reused on return), then,
+ * with output_flush(), written.  A tiled output (output_blocks()) takes
+ * blocks as they come; else the blocks of one band of rows (same Y and
+ * H) are kept, encoded, until the band is whole, and the flush after the
+ * last writes it as whole rows, in order (a flush before is 0).  A block
+ * put must be flushed before the next is put; a failed flush keeps its
+ * block, so that it may be tried again.  output_flush() with nothing put
+ * is 0. */
 int output_put_block(struct output *o, int x, int y, int w, int h,
                      const float *c, size_t stride, size_t plane);
 int output_flush(struct output *o);

@@ -437,10 +437,11 @@ static void case_blur(void)
 
 /* The blur's floats, bit for bit: each cell of the x pass and then of
  * the y pass summed as g0 c + g1 (lo + hi) + g2 (lo + hi) ..., in float,
- * left to right, with mirrored indices.  Heights of 9 to 44 rows with
- * runs of 32 give every count of rows left over after the blocks of four
- * the y pass makes (and runs of 4 to 15 rows); widths past a whole
- * number of vectors give the cells made one at a time. */
+ * left to right, with mirrored indices.  Heights of 9 to 44 rows, in
+ * runs of at most 32, give every count of rows left over after the
+ * blocks of four the y pass makes, in the first run and in a second of 1
+ * to 12 rows; a width past a whole number of vectors gives the cells
+ * made one at a time. */
 static void case_blur_bits(void)
 {
 	enum { W = 157, HMAX = 44 };
@@ -450,7 +451,7 @@ static void case_blur_bits(void)
 	const double sig[2] = { 1.0, 2.3 };
 	for (int s = 0; s < 2; s++) {
 		CASE_BEGIN();
-		int bad = 0, cells = 0;
+		int bad = 0;
 		for (int h = 9; h <= HMAX; h++) {
 			struct gauss kx, ky;
 			CHECK_INT(gauss_make(sig[s], W, &kx), 0);
@@ -478,13 +479,11 @@ static void case_blur_bits(void)
 						                   xp[gauss_reflect(y + t, h) * W + x]);
 					float o = out[y * W + x];
 					bad += memcmp(&a, &o, sizeof a) != 0;
-					cells++;
 				}
 			gauss_free(&kx);
 			gauss_free(&ky);
 		}
 		CHECK_INT(bad, 0);
-		CHECK_INT(cells, W * (9 + HMAX) * (HMAX - 8) / 2);
 		CASE_END("gauss_blur %d x 9..%d, sigma %g: every cell bit for bit the "
 		         "x then y pass summed tap by tap in float", W, HMAX, sig[s]);
 	}
