@@ -1,0 +1,408 @@
+/* horizon.c - the horizon search (method.md section 10).
+ *
+ * Per direction k of n, with gamma_k = atan(t_k) the elevation of the
+ * horizon and t_k the steepest (h_sample - h) / d over the direction's
+ * samples (from -1000, nodata skipped):
+ *     svf      = (1/n) sum_k (1 - sin(max(gamma_k, 0)))
+ *              = 1 - (1/n) sum_k s(max(t_k, 0)),   s(t) = t / sqrt(1 + t^2)
+ *     openness = degrees(pi/2 - (1/n) sum_k gamma_k)
+ * since sin(atan(t)) = t / sqrt(1 + t^2): the sky-view factor needs no
+ * trigonometry, openness one arctangent per direction and cell (of the
+ * maximum, not per sample: atan is increasing).  Negative openness is
+ * openness of -h: t = (h - h_sample) / d, the same floats as negating the
+ * heights (negation is exact).
+ *
+ * The row kernel runs over chunks of HORIZON_CHUNK cells so that the
+ * running maximum and the sums stay in L1 while every sample row goes by;
+ * for one offset the inner loop is max(t, (s[x] - h[x]) * inv_d) over a
+ * contiguous segment, which vectorises (a select: a NaN sample loses, as
+ * numpy's fmax has it).  Heights and tangents are floats: a tangent is a
+ * difference of two float heights (exact when they are within a factor
+ * of two) times a rounded 1/d, within 2 float roundings of the exact
+ * one; the sums over directions are floats too (n terms of at most pi/2
+ * each, then divided by n).  Measured against the double-precision
+ * definition (tests/unit_horizon.c) this stays within 1e-6 for svf and
+ * 1e-4 degrees for openness. */
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "exshade.h"
+#include "horizon.h"
+
+#define HORIZON_CHUNK 256
+
+int horizon_check(const struct horizon_params *p)
+{
+	if (!(p->radius >= 1 && p->radius <= HORIZON_MAX_RADIUS)) {
+		error_set("the search radius must be between 1 and %g pixels, "
+		          "not %g", HORIZON_MAX_RADIUS, p->radius);
+		return -1;
+	}
+	if (p->directions < 1 || p->directions > HORIZON_MAX_DIRECTIONS) {
+		error_set("the number of directions must be between 1 and %d, "
+		          "not %d", HORIZON_MAX_DIRECTIONS, p->directions);
+		return -1;
+	}
+	if (p->noise < 0 || p->noise > 3) {
+		error_set("the noise removal level must be 0, 1, 2 or 3, not %d",
+		          p->noise);
+		return -1;
+	}
+	return 0;
+}
+
+double horizon_rmin(const struct horizon_params *p)
+{
+	static const double percent[4] = { 0, 10, 20, 40 };
+	/* nearbyint: half to even in the default rounding mode, as numpy's
+	 * round; RVT_py forms R * percent * 0.01, which is the same double
+	 * as R * percent / 100 for every integer R up to 10000. */
+	return fmax(nearbyint(p->radius * percent[p->noise] / 100), 1);
+}
+
+/* The number of steps rmin, rmin + 1/3, ... up to R (the 1e-9 keeps a
+ * radius that is a whole number of thirds, as 10, from losing its last
+ * step to rounding). */
+static int steps_of(const struct horizon_params *p, double rmin)
+{
+	return (int)floor(3 * (p->radius - rmin) + 1e-9) + 1;
+}
+
+struct sample {
+	int a, b;
+	double d;
+};
+
+static int sample_cmp(const void *x, const void *y)
+{
+	const struct sample *s = x, *t = y;
+	if (s->d != t->d)
+		return s->d < t->d ? -1 : 1;
+	if (s->a != t->a)
+		return s->a < t->a ? -1 : 1;
+	return (s->b > t->b) - (s->b < t->b);
+}
+
+void horizon_offsets_free(struct horizon_offsets *o)
+{
+	if (!o)
+		return;
+	free(o->start);
+	free(o->a);
+	free(o->b);
+	free(o->d);
+	free(o->inv_d);
+	memset(o, 0, sizeof(*o));
+}
+
+int horizon_offsets_make(const struct horizon_params *p, double ref,
+                         double dx, double dy, struct horizon_offsets *o)
+{
+	memset(o, 0, sizeof(*o));
+	if (horizon_check(p) < 0)
+		return -1;
+	if (!(ref > 0) || !(dx > 0) || !(dy > 0) || !isfinite(ref) ||
+	    !isfinite(dx) || !isfinite(dy)) {
+		error_set("the pixel spacing must be positive and finite");
+		return -1;
+	}
+	int n = p->directions;
+	double rmin = horizon_rmin(p);
+	int steps = steps_of(p, rmin);
+	size_t cap = (size_t)n * (size_t)steps;
+	struct sample *s = malloc(sizeof(*s) * (size_t)steps);
+	o->n = n;
+	o->start = malloc(sizeof(int) * (size_t)(n + 1));
+	o->a = malloc(sizeof(int) * cap);
+	o->b = malloc(sizeof(int) * cap);
+	o->d = malloc(sizeof(double) * cap);
+	o->inv_d = malloc(sizeof(float) * cap);
+	if (!s || !o->start || !o->a || !o->b || !o->d || !o->inv_d) {
+		free(s);
+		horizon_offsets_free(o);
+		error_set("out of memory");
+		return -1;
+	}
+	o->ref = ref;
+	o->dx = dx;
+	o->dy = dy;
+	/* Pixels per reference pixel; exactly 1 on square pixels, so that the
+	 * products below are RVT_py's to the last bit there. */
+	double fx = ref / dx, fy = ref / dy;
+	int m = 0;
+	for (int k = 0; k < n; k++) {
+		/* The angle as numpy forms it, (2 pi / n) * k, and its cosine
+		 * and sine correctly rounded (glibc); the rounding below is
+		 * half to even, as numpy's. */
+		double theta = (2 * M_PI / n) * k;
+		double c = cos(theta), sn = sin(theta);
+		int ns = 0;
+		for (int st = 0; st < steps; st++) {
+			double r = st / 3.0 + rmin;
+			double a = nearbyint(c * r * fy), b = nearbyint(sn * r * fx);
+			if (a == 0 && b == 0)
+				continue;
+			s[ns].a = (int)a;
+			s[ns].b = (int)b;
+			s[ns].d = sqrt((a * dy) * (a * dy) + (b * dx) * (b * dx));
+			ns++;
+		}
+		qsort(s, (size_t)ns, sizeof(*s), sample_cmp);
+		o->start[k] = m;
+		for (int i = 0; i < ns; i++) {
+			if (i > 0 && s[i].a == s[i - 1].a && s[i].b == s[i - 1].b)
+				continue;
+			o->a[m] = s[i].a;
+			o->b[m] = s[i].b;
+			o->d[m] = s[i].d;
+			o->inv_d[m] = (float)(1.0 / s[i].d);
+			int ax = abs(s[i].b), ay = abs(s[i].a);
+			if (ax > o->reach_x)
+				o->reach_x = ax;
+			if (ay > o->reach_y)
+				o->reach_y = ay;
+			m++;
+		}
+	}
+	o->start[n] = m;
+	free(s);
+	return 0;
+}
+
+int horizon_halo(const struct horizon_params *p, double ref, const double *dx,
+                 const double *dy, int rows)
+{
+	if ((!dx) != (!dy)) {
+		error_set("the spacing must give both dx and dy");
+		return -1;
+	}
+	int halo = 0;
+	double pdx = NAN, pdy = NAN;
+	for (int r = 0; r < (dx ? rows : 1); r++) {
+		double sx = dx ? dx[r] : ref, sy = dy ? dy[r] : ref;
+		if (sx == pdx && sy == pdy)
+			continue;
+		struct horizon_offsets o;
+		if (horizon_offsets_make(p, ref, sx, sy, &o) < 0)
+			return -1;
+		if (o.reach_x > halo)
+			halo = o.reach_x;
+		if (o.reach_y > halo)
+			halo = o.reach_y;
+		horizon_offsets_free(&o);
+		pdx = sx;
+		pdy = sy;
+	}
+	return halo;
+}
+
+/* atan(t), branch-free, after Cephes' atanf: the argument reduced to
+ * |x| <= tan(pi/8) by atan(t) = pi/4 + atan((t - 1) / (t + 1)) above
+ * tan(pi/8) and pi/2 + atan(-1/t) above tan(3 pi/8) (one division for
+ * all three), then an odd polynomial of degree 9. */
+static inline float atan_f(float t)
+{
+	float ax = fabsf(t);
+	bool big = ax > 2.414213562373095f, mid = ax > 0.4142135623730950f;
+	float num = big ? -1.0f : mid ? ax - 1.0f : ax;
+	float den = big ? ax : mid ? ax + 1.0f : 1.0f;
+	float y0 = big ? 1.5707963267948966f : mid ? 0.7853981633974483f : 0.0f;
+	float x = num / den, z = x * x;
+	float y = (((8.05374449538e-2f * z - 1.38776856032e-1f) * z +
+	            1.99777106478e-1f) * z - 3.33329491539e-1f) * z * x + x;
+	return copysignf(y0 + y, t);
+}
+
+/* sin(atan(t)) = t / sqrt(1 + t^2) for t >= 0; t is capped at 1e18
+ * (where the value is 1 in float) so that t^2 never overflows. */
+static inline float sin_atan_f(float t)
+{
+	t = t < 1e18f ? t : 1e18f;
+	return t / sqrtf(1.0f + t * t);
+}
+
+float horizon_atanf(float t)
+{
+	return atan_f(t);
+}
+
+float horizon_sin_atanf(float t)
+{
+	return sin_atan_f(t);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HOT __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define HOT
+#endif
+
+/* The steepest tangent of one direction over M cells: its samples
+ * [J0, J1) of O, from -1000, a NaN sample (or centre) never winning. */
+HOT static void direction_max(const struct horizon_offsets *o, int j0, int j1,
+                              float sign, const float *restrict h,
+                              ptrdiff_t stride, int m, float *restrict t)
+{
+	for (int x = 0; x < m; x++)
+		t[x] = -1000.0f;
+	for (int j = j0; j < j1; j++) {
+		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
+		float id = sign * o->inv_d[j];
+		for (int x = 0; x < m; x++) {
+			float v = (s[x] - h[x]) * id;
+			t[x] = v > t[x] ? v : t[x];
+		}
+	}
+}
+
+HOT static void add_sin(const float *restrict t, int m, float *restrict acc)
+{
+	for (int x = 0; x < m; x++)
+		acc[x] += sin_atan_f(t[x] > 0.0f ? t[x] : 0.0f);
+}
+
+HOT static void add_atan(const float *restrict t, int m, float *restrict acc)
+{
+	for (int x = 0; x < m; x++)
+		acc[x] += atan_f(t[x]);
+}
+
+void horizon_row(const struct horizon_offsets *o, enum horizon_quantity q,
+                 const float *c, ptrdiff_t stride, int w, float *out)
+{
+	float t[HORIZON_CHUNK], acc[HORIZON_CHUNK];
+	float sign = q == HORIZON_OPENNESS_NEGATIVE ? -1.0f : 1.0f;
+	float inv_n = 1.0f / (float)o->n;
+	for (int x0 = 0; x0 < w; x0 += HORIZON_CHUNK) {
+		int m = w - x0 < HORIZON_CHUNK ? w - x0 : HORIZON_CHUNK;
+		const float *h = c + x0;
+		for (int x = 0; x < m; x++)
+			acc[x] = 0.0f;
+		for (int k = 0; k < o->n; k++) {
+			direction_max(o, o->start[k], o->start[k + 1], sign, h, stride,
+			              m, t);
+			if (q == HORIZON_SVF)
+				add_sin(t, m, acc);
+			else
+				add_atan(t, m, acc);
+		}
+		float *dst = out + x0;
+		for (int x = 0; x < m; x++) {
+			float v = q == HORIZON_SVF ? 1.0f - acc[x] * inv_n :
+			          (1.5707963267948966f - acc[x] * inv_n) *
+			              57.295779513082323f;
+			dst[x] = isnan(h[x]) ? NAN : v;
+		}
+	}
+}
+
+int horizon_reflect(int i, int n)
+{
+	if (n <= 1)
+		return 0;
+	int period = 2 * (n - 1);
+	int m = i % period;
+	if (m < 0)
+		m += period;
+	return m < n ? m : period - m;
+}
+
+/* Block index of the mirror of block index I (raster index I + B0) of
+ * an axis of N raster cells, clamped into the block's BN cells. */
+static int mirror(int i, int b0, int n, int bn)
+{
+	int k = horizon_reflect(i + b0, n) - b0;
+	return k < 0 ? 0 : k >= bn ? bn - 1 : k;
+}
+
+void horizon_reflect_edges(float *block, ptrdiff_t stride, int bx0, int by0,
+                           int bw, int bh, int rw, int rh)
+{
+	/* Rows inside the raster first (their columns outside it), then the
+	 * rows outside it, copied whole from their mirrors. */
+	for (int y = 0; y < bh; y++) {
+		int ry = by0 + y;
+		if (ry < 0 || ry >= rh)
+			continue;
+		float *row = block + (ptrdiff_t)y * stride;
+		for (int x = 0; x < bw; x++) {
+			int rx = bx0 + x;
+			if (rx < 0 || rx >= rw)
+				row[x] = row[mirror(x, bx0, rw, bw)];
+		}
+	}
+	for (int y = 0; y < bh; y++) {
+		int ry = by0 + y;
+		if (ry >= 0 && ry < rh)
+			continue;
+		int sy = mirror(y, by0, rh, bh);
+		memcpy(block + (ptrdiff_t)y * stride, block + (ptrdiff_t)sy * stride,
+		       sizeof(float) * (size_t)bw);
+	}
+}
+
+int horizon_raster(const struct horizon_params *p, enum horizon_quantity q,
+                   const float *z, int w, int h, double ref, const double *dx,
+                   const double *dy, int threads, float *out)
+{
+	if (w < 1 || h < 1) {
+		error_set("empty raster");
+		return -1;
+	}
+	int halo = horizon_halo(p, ref, dx, dy, h);
+	if (halo < 0)
+		return -1;
+	int bw = w + 2 * halo, bh = h + 2 * halo;
+	float *block = malloc(sizeof(float) * (size_t)bw * (size_t)bh);
+	if (!block) {
+		error_set("out of memory");
+		return -1;
+	}
+	for (int y = 0; y < h; y++)
+		memcpy(block + (size_t)(y + halo) * bw + halo, z + (size_t)y * w,
+		       sizeof(float) * (size_t)w);
+	horizon_reflect_edges(block, bw, -halo, -halo, bw, bh, w, h);
+	int failed = 0;
+#ifdef _OPENMP
+	int nt = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel num_threads(nt) reduction(| : failed)
+#endif
+	{
+		struct horizon_offsets o;
+		bool have = false;
+#ifdef _OPENMP
+#pragma omp for schedule(dynamic, 4)
+#endif
+		for (int y = 0; y < h; y++) {
+			double sx = dx ? dx[y] : ref, sy = dy ? dy[y] : ref;
+			if (failed)
+				continue;
+			if (!have || sx != o.dx || sy != o.dy) {
+				if (have)
+					horizon_offsets_free(&o);
+				have = horizon_offsets_make(p, ref, sx, sy, &o) == 0;
+				if (!have) {
+					failed = 1;
+					continue;
+				}
+			}
+			horizon_row(&o, q, block + (size_t)(y + halo) * bw + halo, bw, w,
+			            out + (size_t)y * w);
+		}
+		if (have)
+			horizon_offsets_free(&o);
+	}
+	(void)threads;
+	free(block);
+	if (failed) {
+		/* The worker's message is its own thread's. */
+		error_set("out of memory");
+		return -1;
+	}
+	return 0;
+}
