@@ -86,26 +86,25 @@ static double compare(const float *got, const double *want, size_t n)
 
 static double worst_svf, worst_deg;
 
-/* The kernel against the reference on one raster, every quantity. */
+/* The kernel against the reference on one raster, every quantity (the
+ * three from one search). */
 static int against_reference(const float *z, int w, int h, double ref,
                              const double *dx, const double *dy, double r,
                              int n, int noise_level, int threads)
 {
 	size_t cells = (size_t)w * h;
 	double *zd = to_double(z, cells), *want = malloc(sizeof(double) * cells);
-	float *got = malloc(sizeof(float) * cells);
+	float *got = malloc(sizeof(float) * cells * 3);
 	struct horizon_params p = { r, n, noise_level };
-	int ok = 1;
+	struct horizon_out out = { got, got + cells, got + 2 * cells };
+	int ok = CHECK(horizon_raster(&p, z, w, h, ref, dx, dy, threads, &out) == 0,
+	               "%dx%d R %g n %d noise %d: %s", w, h, r, n, noise_level,
+	               error_message());
 	for (int q = 0; q < 3 && ok; q++) {
-		if (ref_svf(zd, w, h, dx, dy, ref, r, n, noise_level,
-		            (enum ref_svf_quantity)q, want) != 0 ||
-		    horizon_raster(&p, (enum horizon_quantity)q, z, w, h, ref, dx, dy,
-		                   threads, got) != 0) {
-			ok = CHECK(0, "%dx%d R %g n %d noise %d: %s", w, h, r, n,
-			           noise_level, error_message());
-			break;
-		}
-		double e = compare(got, want, cells), tol = q == 0 ? TOL_SVF : TOL_DEG;
+		ref_svf(zd, w, h, dx, dy, ref, r, n, noise_level,
+		        (enum ref_svf_quantity)q, want);
+		double e = compare(got + q * cells, want, cells);
+		double tol = q == 0 ? TOL_SVF : TOL_DEG;
 		if (q == 0 && e > worst_svf)
 			worst_svf = e;
 		if (q != 0 && e > worst_deg)
@@ -380,13 +379,14 @@ static void case_latlon_equivalence(void)
 			z[i * w + j] = (float)ground_height(X, Y);
 		}
 	struct horizon_params p = { r, n, 0 };
-	int ok = CHECK(horizon_raster(&p, HORIZON_SVF, z, w, h, ref, dx, dy, 1,
-	                              got) == 0, "%s", error_message());
+	struct horizon_out o_got = { got, NULL, NULL }, o_naive = { naive, NULL, NULL };
+	int ok = CHECK(horizon_raster(&p, z, w, h, ref, dx, dy, 1, &o_got) == 0,
+	               "%s", error_message());
 	double *sq = malloc(sizeof(double) * h), *sq_dy = malloc(sizeof(double) * h);
 	for (int i = 0; i < h; i++)
 		sq[i] = sq_dy[i] = dx[i];
-	ok = ok && CHECK(horizon_raster(&p, HORIZON_SVF, z, w, h, ref, sq, sq_dy, 1,
-	                                naive) == 0, "%s", error_message());
+	ok = ok && CHECK(horizon_raster(&p, z, w, h, ref, sq, sq_dy, 1, &o_naive) == 0,
+	                 "%s", error_message());
 	double worst = 0, worst_naive = 0, mean_dev = 0;
 	int cells = 0;
 	for (int i = r; ok && i < h - r; i += 3)
@@ -418,57 +418,71 @@ static void case_latlon_equivalence(void)
 
 /* A tile of a larger raster, padded by horizon_reflect_edges(), gives the
  * whole raster's cells bit for bit, at every edge and in the middle; two
- * threads give one thread's floats. */
+ * threads give one thread's floats; each quantity alone, or any two,
+ * the floats of the three computed together. */
 static void case_tiles(void)
 {
 	CASE_BEGIN();
 	int w = 53, h = 44;
+	size_t cells = (size_t)w * h;
 	float *z = terrain(w, h, 21, 50, 1);
-	float *whole = malloc(sizeof(float) * w * h), *two = malloc(sizeof(float) * w * h);
+	float *all = malloc(sizeof(float) * cells * 3), *two = malloc(sizeof(float) * cells * 3);
 	struct horizon_params p = { 9, 16, 1 };
+	struct horizon_out o_all = { all, all + cells, all + 2 * cells };
+	struct horizon_out o_two = { two, two + cells, two + 2 * cells };
+	horizon_raster(&p, z, w, h, 1, NULL, NULL, 1, &o_all);
+	horizon_raster(&p, z, w, h, 1, NULL, NULL, 2, &o_two);
+	CHECK(memcmp(all, two, sizeof(float) * cells * 3) == 0, "two threads differ");
+	/* Every subset of the quantities (bit q of SET). */
+	for (int set = 1; set < 7; set++) {
+		struct horizon_out sub = { NULL, NULL, NULL };
+		for (int q = 0; q < 3; q++)
+			if (set & (1 << q))
+				*horizon_out_slot(&sub, (enum horizon_quantity)q) = two + q * cells;
+		memset(two, 0, sizeof(float) * cells * 3);
+		horizon_raster(&p, z, w, h, 1, NULL, NULL, 1, &sub);
+		for (int q = 0; q < 3; q++)
+			if (set & (1 << q))
+				CHECK(memcmp(two + q * cells, all + q * cells,
+				             sizeof(float) * cells) == 0,
+				      "quantity %d computed with set %d differs", q, set);
+	}
 	struct horizon_offsets o;
 	int ok = CHECK(horizon_offsets_make(&p, 1, 1, 1, &o) == 0, "%s",
 	               error_message());
-	for (int q = 0; ok && q < 3; q++) {
-		horizon_raster(&p, (enum horizon_quantity)q, z, w, h, 1, NULL, NULL, 1,
-		               whole);
-		horizon_raster(&p, (enum horizon_quantity)q, z, w, h, 1, NULL, NULL, 2,
-		               two);
-		CHECK(memcmp(whole, two, sizeof(float) * w * h) == 0,
-		      "two threads differ");
-		static const int cores[][4] = { { 0, 0, 10, 7 }, { 40, 30, 53, 44 },
-		                                { 5, 20, 48, 23 }, { 0, 43, 53, 44 },
-		                                { 52, 0, 53, 44 } };
-		for (int t = 0; t < 5; t++) {
-			int cx0 = cores[t][0], cy0 = cores[t][1], cx1 = cores[t][2],
-			    cy1 = cores[t][3], e = 9;
-			int bw = cx1 - cx0 + 2 * e, bh = cy1 - cy0 + 2 * e;
-			float *b = malloc(sizeof(float) * bw * bh), *row = malloc(sizeof(float) * bw);
-			/* The cells of the block inside the raster, then the mirror. */
-			for (int y = 0; y < bh; y++)
-				for (int x = 0; x < bw; x++) {
-					int ry = cy0 - e + y, rx = cx0 - e + x;
-					b[y * bw + x] = ry >= 0 && ry < h && rx >= 0 && rx < w ?
-					                z[ry * w + rx] : -12345.f;
-				}
-			horizon_reflect_edges(b, bw, cx0 - e, cy0 - e, bw, bh, w, h);
-			for (int y = cy0; y < cy1; y++) {
-				horizon_row(&o, (enum horizon_quantity)q,
-				            b + (y - cy0 + e) * bw + e, bw, cx1 - cx0, row);
-				CHECK(memcmp(row, whole + y * w + cx0,
-				             sizeof(float) * (cx1 - cx0)) == 0,
-				      "quantity %d tile %d row %d differs", q, t, y);
+	static const int cores[][4] = { { 0, 0, 10, 7 }, { 40, 30, 53, 44 },
+	                                { 5, 20, 48, 23 }, { 0, 43, 53, 44 },
+	                                { 52, 0, 53, 44 } };
+	for (int t = 0; ok && t < 5; t++) {
+		int cx0 = cores[t][0], cy0 = cores[t][1], cx1 = cores[t][2],
+		    cy1 = cores[t][3], e = 9, cw = cx1 - cx0;
+		int bw = cw + 2 * e, bh = cy1 - cy0 + 2 * e;
+		float *b = malloc(sizeof(float) * bw * bh), *row = malloc(sizeof(float) * cw * 3);
+		/* The cells of the block inside the raster, then the mirror. */
+		for (int y = 0; y < bh; y++)
+			for (int x = 0; x < bw; x++) {
+				int ry = cy0 - e + y, rx = cx0 - e + x;
+				b[y * bw + x] = ry >= 0 && ry < h && rx >= 0 && rx < w ?
+				                z[ry * w + rx] : -12345.f;
 			}
-			free(b);
-			free(row);
+		horizon_reflect_edges(b, bw, cx0 - e, cy0 - e, bw, bh, w, h);
+		struct horizon_out r = { row, row + cw, row + 2 * cw };
+		for (int y = cy0; y < cy1; y++) {
+			horizon_row(&o, b + (y - cy0 + e) * bw + e, bw, cw, &r);
+			for (int q = 0; q < 3; q++)
+				CHECK(memcmp(row + q * cw, all + q * cells + y * w + cx0,
+				             sizeof(float) * cw) == 0,
+				      "quantity %d tile %d row %d differs", q, t, y);
 		}
+		free(b);
+		free(row);
 	}
 	if (ok)
 		horizon_offsets_free(&o);
 	free(z);
-	free(whole);
+	free(all);
 	free(two);
-	CASE_END("tiles and threads: bit for bit the whole raster");
+	CASE_END("tiles, threads and subsets: bit for bit the whole raster");
 }
 
 /* Nodata: NaN exactly at nodata; a cell whose every sample is nodata
@@ -482,14 +496,16 @@ static void case_nodata(void)
 		z[i] = NAN;
 	z[12 * w + 12] = 100;
 	struct horizon_params p = { 10, 16, 0 };
-	horizon_raster(&p, HORIZON_SVF, z, w, h, 1, NULL, NULL, 1, out);
+	struct horizon_out o = { out, NULL, NULL };
+	horizon_raster(&p, z, w, h, 1, NULL, NULL, 1, &o);
 	CHECK_NEAR(out[12 * w + 12], 1, 0);
 	int nan_ok = 1;
 	for (int i = 0; i < w * h; i++)
 		if (i != 12 * w + 12 && !isnan(out[i]))
 			nan_ok = 0;
 	CHECK(nan_ok, "a nodata cell is not NaN");
-	horizon_raster(&p, HORIZON_OPENNESS, z, w, h, 1, NULL, NULL, 1, out);
+	o = (struct horizon_out){ NULL, out, NULL };
+	horizon_raster(&p, z, w, h, 1, NULL, NULL, 1, &o);
 	CHECK_NEAR(out[12 * w + 12], 90 - atan(-1000.0) * 180 / M_PI, 2e-5);
 	free(z);
 	free(out);

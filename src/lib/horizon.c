@@ -9,8 +9,9 @@
  * since sin(atan(t)) = t / sqrt(1 + t^2): the sky-view factor needs no
  * trigonometry, openness one arctangent per direction and cell (of the
  * maximum, not per sample: atan is increasing).  Negative openness is
- * openness of -h: t = (h - h_sample) / d, the same floats as negating the
- * heights (negation is exact).
+ * openness of -h: its steepest (h - h_sample) / d is minus the least
+ * (h_sample - h) / d, from the same samples in the same pass, and the
+ * same floats as negating the heights (negation is exact).
  *
  * The row kernel runs over chunks of HORIZON_CHUNK cells so that the
  * running maximum and the sums stay in L1 while every sample row goes by;
@@ -242,61 +243,115 @@ float horizon_sin_atanf(float t)
 #define HOT
 #endif
 
-/* The steepest tangent of one direction over M cells: its samples
- * [J0, J1) of O, from -1000, a NaN sample (or centre) never winning. */
+/* The steepest tangents of one direction over M cells, its samples
+ * [J0, J1) of O: TMAX[x] the largest v = (h_sample - h) * inv_d (from
+ * -1000) and, with TMIN, TMIN[x] the smallest (from +1000: negative
+ * openness takes -TMIN, the steepest of -h); a NaN sample, or centre,
+ * never wins a comparison. */
 HOT static void direction_max(const struct horizon_offsets *o, int j0, int j1,
-                              float sign, const float *restrict h,
-                              ptrdiff_t stride, int m, float *restrict t)
+                              const float *restrict h, ptrdiff_t stride, int m,
+                              float *restrict tmax)
 {
 	for (int x = 0; x < m; x++)
-		t[x] = -1000.0f;
+		tmax[x] = -1000.0f;
 	for (int j = j0; j < j1; j++) {
 		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
-		float id = sign * o->inv_d[j];
+		float id = o->inv_d[j];
 		for (int x = 0; x < m; x++) {
 			float v = (s[x] - h[x]) * id;
-			t[x] = v > t[x] ? v : t[x];
+			tmax[x] = v > tmax[x] ? v : tmax[x];
 		}
 	}
 }
 
+HOT static void direction_min(const struct horizon_offsets *o, int j0, int j1,
+                              const float *restrict h, ptrdiff_t stride, int m,
+                              float *restrict tmin)
+{
+	for (int x = 0; x < m; x++)
+		tmin[x] = 1000.0f;
+	for (int j = j0; j < j1; j++) {
+		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
+		float id = o->inv_d[j];
+		for (int x = 0; x < m; x++) {
+			float v = (s[x] - h[x]) * id;
+			tmin[x] = v < tmin[x] ? v : tmin[x];
+		}
+	}
+}
+
+HOT static void direction_both(const struct horizon_offsets *o, int j0, int j1,
+                               const float *restrict h, ptrdiff_t stride, int m,
+                               float *restrict tmax, float *restrict tmin)
+{
+	for (int x = 0; x < m; x++) {
+		tmax[x] = -1000.0f;
+		tmin[x] = 1000.0f;
+	}
+	for (int j = j0; j < j1; j++) {
+		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
+		float id = o->inv_d[j];
+		for (int x = 0; x < m; x++) {
+			float v = (s[x] - h[x]) * id;
+			tmax[x] = v > tmax[x] ? v : tmax[x];
+			tmin[x] = v < tmin[x] ? v : tmin[x];
+		}
+	}
+}
+
+/* The sums over directions: of sin(atan(max(t, 0))) (svf), of atan(t)
+ * (openness), of atan(-t) for the smallest t (negative openness). */
 HOT static void add_sin(const float *restrict t, int m, float *restrict acc)
 {
 	for (int x = 0; x < m; x++)
 		acc[x] += sin_atan_f(t[x] > 0.0f ? t[x] : 0.0f);
 }
 
-HOT static void add_atan(const float *restrict t, int m, float *restrict acc)
+HOT static void add_atan(const float *restrict t, int m, float sign,
+                         float *restrict acc)
 {
 	for (int x = 0; x < m; x++)
-		acc[x] += atan_f(t[x]);
+		acc[x] += atan_f(sign * t[x]);
 }
 
-void horizon_row(const struct horizon_offsets *o, enum horizon_quantity q,
-                 const float *c, ptrdiff_t stride, int w, float *out)
+void horizon_row(const struct horizon_offsets *o, const float *c,
+                 ptrdiff_t stride, int w, const struct horizon_out *out)
 {
-	float t[HORIZON_CHUNK], acc[HORIZON_CHUNK];
-	float sign = q == HORIZON_OPENNESS_NEGATIVE ? -1.0f : 1.0f;
+	float tmax[HORIZON_CHUNK], tmin[HORIZON_CHUNK];
+	float sum_sin[HORIZON_CHUNK], sum_up[HORIZON_CHUNK], sum_down[HORIZON_CHUNK];
+	bool up = out->svf || out->openness, down = out->openness_negative;
 	float inv_n = 1.0f / (float)o->n;
 	for (int x0 = 0; x0 < w; x0 += HORIZON_CHUNK) {
 		int m = w - x0 < HORIZON_CHUNK ? w - x0 : HORIZON_CHUNK;
 		const float *h = c + x0;
 		for (int x = 0; x < m; x++)
-			acc[x] = 0.0f;
+			sum_sin[x] = sum_up[x] = sum_down[x] = 0.0f;
 		for (int k = 0; k < o->n; k++) {
-			direction_max(o, o->start[k], o->start[k + 1], sign, h, stride,
-			              m, t);
-			if (q == HORIZON_SVF)
-				add_sin(t, m, acc);
-			else
-				add_atan(t, m, acc);
+			int j0 = o->start[k], j1 = o->start[k + 1];
+			if (up && down)
+				direction_both(o, j0, j1, h, stride, m, tmax, tmin);
+			else if (up)
+				direction_max(o, j0, j1, h, stride, m, tmax);
+			else if (down)
+				direction_min(o, j0, j1, h, stride, m, tmin);
+			if (out->svf)
+				add_sin(tmax, m, sum_sin);
+			if (out->openness)
+				add_atan(tmax, m, 1.0f, sum_up);
+			if (down)
+				add_atan(tmin, m, -1.0f, sum_down);
 		}
-		float *dst = out + x0;
+		/* svf = 1 - mean sin; openness = degrees(pi/2 - mean gamma). */
 		for (int x = 0; x < m; x++) {
-			float v = q == HORIZON_SVF ? 1.0f - acc[x] * inv_n :
-			          (1.5707963267948966f - acc[x] * inv_n) *
-			              57.295779513082323f;
-			dst[x] = isnan(h[x]) ? NAN : v;
+			bool nodata = isnan(h[x]);
+			if (out->svf)
+				out->svf[x0 + x] = nodata ? NAN : 1.0f - sum_sin[x] * inv_n;
+			if (out->openness)
+				out->openness[x0 + x] = nodata ? NAN :
+				    (1.5707963267948966f - sum_up[x] * inv_n) * 57.295779513082323f;
+			if (out->openness_negative)
+				out->openness_negative[x0 + x] = nodata ? NAN :
+				    (1.5707963267948966f - sum_down[x] * inv_n) * 57.295779513082323f;
 		}
 	}
 }
@@ -346,9 +401,9 @@ void horizon_reflect_edges(float *block, ptrdiff_t stride, int bx0, int by0,
 	}
 }
 
-int horizon_raster(const struct horizon_params *p, enum horizon_quantity q,
-                   const float *z, int w, int h, double ref, const double *dx,
-                   const double *dy, int threads, float *out)
+int horizon_raster(const struct horizon_params *p, const float *z, int w,
+                   int h, double ref, const double *dx, const double *dy,
+                   int threads, const struct horizon_out *out)
 {
 	if (w < 1 || h < 1) {
 		error_set("empty raster");
@@ -391,8 +446,13 @@ int horizon_raster(const struct horizon_params *p, enum horizon_quantity q,
 					continue;
 				}
 			}
-			horizon_row(&o, q, block + (size_t)(y + halo) * bw + halo, bw, w,
-			            out + (size_t)y * w);
+			size_t at = (size_t)y * w;
+			struct horizon_out row = {
+				out->svf ? out->svf + at : NULL,
+				out->openness ? out->openness + at : NULL,
+				out->openness_negative ? out->openness_negative + at : NULL,
+			};
+			horizon_row(&o, block + (size_t)(y + halo) * bw + halo, bw, w, &row);
 		}
 		if (have)
 			horizon_offsets_free(&o);

@@ -80,16 +80,31 @@ void horizon_offsets_free(struct horizon_offsets *o);
 int horizon_halo(const struct horizon_params *p, double ref, const double *dx,
                  const double *dy, int rows);
 
-/* Quantity Q of W cells of one row into OUT (W floats, NaN at nodata).
- * C points at the row's first cell in a padded block whose rows are
+/* Where the quantities go, each W floats for a row (W x H for a raster),
+ * NaN at nodata; NULL: not computed.  One search gives svf and openness
+ * (the steepest sample of each direction), and negative openness from
+ * the same samples (the least steep). */
+struct horizon_out {
+	float *svf, *openness, *openness_negative;
+};
+
+/* The slot of quantity Q in *OUT. */
+static inline float **horizon_out_slot(struct horizon_out *out,
+                                       enum horizon_quantity q)
+{
+	return q == HORIZON_SVF ? &out->svf :
+	       q == HORIZON_OPENNESS ? &out->openness : &out->openness_negative;
+}
+
+/* The quantities OUT asks for, of W cells of one row.  C points at the row's first cell in a padded block whose rows are
  * STRIDE floats apart: every C[-a STRIDE - b + x] for x in [0, W) and
  * (a, b) in O must be readable and hold the height there (raster or
  * mirrored, NaN at nodata): rows -O->reach_y .. +O->reach_y around the
  * row, columns -O->reach_x .. W - 1 + O->reach_x.  The result of a cell
  * depends on its own samples only, never on W or on which thread runs
  * which row. */
-void horizon_row(const struct horizon_offsets *o, enum horizon_quantity q,
-                 const float *c, ptrdiff_t stride, int w, float *out);
+void horizon_row(const struct horizon_offsets *o, const float *c,
+                 ptrdiff_t stride, int w, const struct horizon_out *out);
 
 /* Fills the cells of a block that lie outside the raster with the
  * heights mirrored about its edges (numpy's reflect).  The block is BW x
@@ -107,14 +122,14 @@ void horizon_reflect_edges(float *block, ptrdiff_t stride, int bx0, int by0,
  * cells, repeatedly (period 2 (N - 1); N = 1 gives 0). */
 int horizon_reflect(int i, int n);
 
-/* Quantity Q of a whole W x H raster Z (row-major, NaN = nodata) into OUT
- * (W x H), with THREADS threads (OpenMP over rows; 0: OpenMP's default):
+/* The quantities OUT asks for (W x H each) of a whole W x H raster Z
+ * (row-major, NaN = nodata), with THREADS threads (OpenMP over rows; 0: OpenMP's default):
  * pads a copy by reflection, makes the offsets of each row spacing (DX,
  * DY per row, or both NULL for square pixels of size REF) and runs
  * horizon_row() on every row.  0, or -1 with error_set(). */
-int horizon_raster(const struct horizon_params *p, enum horizon_quantity q,
-                   const float *z, int w, int h, double ref, const double *dx,
-                   const double *dy, int threads, float *out);
+int horizon_raster(const struct horizon_params *p, const float *z, int w,
+                   int h, double ref, const double *dx, const double *dy,
+                   int threads, const struct horizon_out *out);
 
 /* The elementary functions of the kernel, in float and branch-free (they
  * vectorise): atan within 2e-7 of the true value over all floats, and
