@@ -245,21 +245,51 @@ float horizon_sin_atanf(float t)
 
 /* The steepest tangents of one direction over M cells, its samples
  * [J0, J1) of O: TMAX[x] the largest v = (h_sample - h) * inv_d (from
- * -1000) and, with TMIN, TMIN[x] the smallest (from +1000: negative
- * openness takes -TMIN, the steepest of -h); a NaN sample, or centre,
- * never wins a comparison. */
+ * -1000) and TMIN[x] the smallest (from +1000: negative openness takes
+ * -TMIN, the steepest of -h).  A NaN sample (or centre) never wins a
+ * comparison, so it is skipped.  Four samples go by per pass over the
+ * cells, so that the running extremes are loaded and stored once per
+ * four; the maximum is exact, so the grouping changes no bit. */
+#define UP(v, t) ((v) > (t) ? (v) : (t))
+#define DOWN(v, t) ((v) < (t) ? (v) : (t))
+#define SAMPLES4(o, j, h, stride)                                            \
+	const float *restrict s0 = (h) - (ptrdiff_t)(o)->a[j] * (stride) - (o)->b[j]; \
+	const float *restrict s1 = (h) - (ptrdiff_t)(o)->a[(j) + 1] * (stride) -  \
+	                           (o)->b[(j) + 1];                              \
+	const float *restrict s2 = (h) - (ptrdiff_t)(o)->a[(j) + 2] * (stride) -  \
+	                           (o)->b[(j) + 2];                              \
+	const float *restrict s3 = (h) - (ptrdiff_t)(o)->a[(j) + 3] * (stride) -  \
+	                           (o)->b[(j) + 3];                              \
+	float i0 = (o)->inv_d[j], i1 = (o)->inv_d[(j) + 1],                      \
+	      i2 = (o)->inv_d[(j) + 2], i3 = (o)->inv_d[(j) + 3]
+
 HOT static void direction_max(const struct horizon_offsets *o, int j0, int j1,
                               const float *restrict h, ptrdiff_t stride, int m,
                               float *restrict tmax)
 {
 	for (int x = 0; x < m; x++)
 		tmax[x] = -1000.0f;
-	for (int j = j0; j < j1; j++) {
+	int j = j0;
+	for (; j + 4 <= j1; j += 4) {
+		SAMPLES4(o, j, h, stride);
+		for (int x = 0; x < m; x++) {
+			float hx = h[x], t = tmax[x], v;
+			v = (s0[x] - hx) * i0;
+			t = UP(v, t);
+			v = (s1[x] - hx) * i1;
+			t = UP(v, t);
+			v = (s2[x] - hx) * i2;
+			t = UP(v, t);
+			v = (s3[x] - hx) * i3;
+			tmax[x] = UP(v, t);
+		}
+	}
+	for (; j < j1; j++) {
 		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
 		float id = o->inv_d[j];
 		for (int x = 0; x < m; x++) {
 			float v = (s[x] - h[x]) * id;
-			tmax[x] = v > tmax[x] ? v : tmax[x];
+			tmax[x] = UP(v, tmax[x]);
 		}
 	}
 }
@@ -270,12 +300,27 @@ HOT static void direction_min(const struct horizon_offsets *o, int j0, int j1,
 {
 	for (int x = 0; x < m; x++)
 		tmin[x] = 1000.0f;
-	for (int j = j0; j < j1; j++) {
+	int j = j0;
+	for (; j + 4 <= j1; j += 4) {
+		SAMPLES4(o, j, h, stride);
+		for (int x = 0; x < m; x++) {
+			float hx = h[x], t = tmin[x], v;
+			v = (s0[x] - hx) * i0;
+			t = DOWN(v, t);
+			v = (s1[x] - hx) * i1;
+			t = DOWN(v, t);
+			v = (s2[x] - hx) * i2;
+			t = DOWN(v, t);
+			v = (s3[x] - hx) * i3;
+			tmin[x] = DOWN(v, t);
+		}
+	}
+	for (; j < j1; j++) {
 		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
 		float id = o->inv_d[j];
 		for (int x = 0; x < m; x++) {
 			float v = (s[x] - h[x]) * id;
-			tmin[x] = v < tmin[x] ? v : tmin[x];
+			tmin[x] = DOWN(v, tmin[x]);
 		}
 	}
 }
@@ -288,13 +333,32 @@ HOT static void direction_both(const struct horizon_offsets *o, int j0, int j1,
 		tmax[x] = -1000.0f;
 		tmin[x] = 1000.0f;
 	}
-	for (int j = j0; j < j1; j++) {
+	int j = j0;
+	for (; j + 4 <= j1; j += 4) {
+		SAMPLES4(o, j, h, stride);
+		for (int x = 0; x < m; x++) {
+			float hx = h[x], t = tmax[x], u = tmin[x], v;
+			v = (s0[x] - hx) * i0;
+			t = UP(v, t);
+			u = DOWN(v, u);
+			v = (s1[x] - hx) * i1;
+			t = UP(v, t);
+			u = DOWN(v, u);
+			v = (s2[x] - hx) * i2;
+			t = UP(v, t);
+			u = DOWN(v, u);
+			v = (s3[x] - hx) * i3;
+			tmax[x] = UP(v, t);
+			tmin[x] = DOWN(v, u);
+		}
+	}
+	for (; j < j1; j++) {
 		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
 		float id = o->inv_d[j];
 		for (int x = 0; x < m; x++) {
 			float v = (s[x] - h[x]) * id;
-			tmax[x] = v > tmax[x] ? v : tmax[x];
-			tmin[x] = v < tmin[x] ? v : tmin[x];
+			tmax[x] = UP(v, tmax[x]);
+			tmin[x] = DOWN(v, tmin[x]);
 		}
 	}
 }
