@@ -252,16 +252,14 @@ float horizon_sin_atanf(float t)
  * four; the maximum is exact, so the grouping changes no bit. */
 #define UP(v, t) ((v) > (t) ? (v) : (t))
 #define DOWN(v, t) ((v) < (t) ? (v) : (t))
-#define SAMPLES4(o, j, h, stride)                                            \
-	const float *restrict s0 = (h) - (ptrdiff_t)(o)->a[j] * (stride) - (o)->b[j]; \
-	const float *restrict s1 = (h) - (ptrdiff_t)(o)->a[(j) + 1] * (stride) -  \
-	                           (o)->b[(j) + 1];                              \
-	const float *restrict s2 = (h) - (ptrdiff_t)(o)->a[(j) + 2] * (stride) -  \
-	                           (o)->b[(j) + 2];                              \
-	const float *restrict s3 = (h) - (ptrdiff_t)(o)->a[(j) + 3] * (stride) -  \
-	                           (o)->b[(j) + 3];                              \
-	float i0 = (o)->inv_d[j], i1 = (o)->inv_d[(j) + 1],                      \
-	      i2 = (o)->inv_d[(j) + 2], i3 = (o)->inv_d[(j) + 3]
+
+/* Sample J's row of cells: the segment of the block it reads for the
+ * cells from H on. */
+static inline const float *sample_at(const struct horizon_offsets *o, int j,
+                                     const float *h, ptrdiff_t stride)
+{
+	return h - (ptrdiff_t)o->a[j] * stride - o->b[j];
+}
 
 HOT static void direction_max(const struct horizon_offsets *o, int j0, int j1,
                               const float *restrict h, ptrdiff_t stride, int m,
@@ -271,7 +269,12 @@ HOT static void direction_max(const struct horizon_offsets *o, int j0, int j1,
 		tmax[x] = -1000.0f;
 	int j = j0;
 	for (; j + 4 <= j1; j += 4) {
-		SAMPLES4(o, j, h, stride);
+		const float *restrict s0 = sample_at(o, j, h, stride),
+		                      *restrict s1 = sample_at(o, j + 1, h, stride),
+		                      *restrict s2 = sample_at(o, j + 2, h, stride),
+		                      *restrict s3 = sample_at(o, j + 3, h, stride);
+		float i0 = o->inv_d[j], i1 = o->inv_d[j + 1], i2 = o->inv_d[j + 2],
+		      i3 = o->inv_d[j + 3];
 		for (int x = 0; x < m; x++) {
 			float hx = h[x], t = tmax[x], v;
 			v = (s0[x] - hx) * i0;
@@ -285,7 +288,7 @@ HOT static void direction_max(const struct horizon_offsets *o, int j0, int j1,
 		}
 	}
 	for (; j < j1; j++) {
-		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
+		const float *restrict s = sample_at(o, j, h, stride);
 		float id = o->inv_d[j];
 		for (int x = 0; x < m; x++) {
 			float v = (s[x] - h[x]) * id;
@@ -302,7 +305,12 @@ HOT static void direction_min(const struct horizon_offsets *o, int j0, int j1,
 		tmin[x] = 1000.0f;
 	int j = j0;
 	for (; j + 4 <= j1; j += 4) {
-		SAMPLES4(o, j, h, stride);
+		const float *restrict s0 = sample_at(o, j, h, stride),
+		                      *restrict s1 = sample_at(o, j + 1, h, stride),
+		                      *restrict s2 = sample_at(o, j + 2, h, stride),
+		                      *restrict s3 = sample_at(o, j + 3, h, stride);
+		float i0 = o->inv_d[j], i1 = o->inv_d[j + 1], i2 = o->inv_d[j + 2],
+		      i3 = o->inv_d[j + 3];
 		for (int x = 0; x < m; x++) {
 			float hx = h[x], t = tmin[x], v;
 			v = (s0[x] - hx) * i0;
@@ -316,7 +324,7 @@ HOT static void direction_min(const struct horizon_offsets *o, int j0, int j1,
 		}
 	}
 	for (; j < j1; j++) {
-		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
+		const float *restrict s = sample_at(o, j, h, stride);
 		float id = o->inv_d[j];
 		for (int x = 0; x < m; x++) {
 			float v = (s[x] - h[x]) * id;
@@ -335,7 +343,12 @@ HOT static void direction_both(const struct horizon_offsets *o, int j0, int j1,
 	}
 	int j = j0;
 	for (; j + 4 <= j1; j += 4) {
-		SAMPLES4(o, j, h, stride);
+		const float *restrict s0 = sample_at(o, j, h, stride),
+		                      *restrict s1 = sample_at(o, j + 1, h, stride),
+		                      *restrict s2 = sample_at(o, j + 2, h, stride),
+		                      *restrict s3 = sample_at(o, j + 3, h, stride);
+		float i0 = o->inv_d[j], i1 = o->inv_d[j + 1], i2 = o->inv_d[j + 2],
+		      i3 = o->inv_d[j + 3];
 		for (int x = 0; x < m; x++) {
 			float hx = h[x], t = tmax[x], u = tmin[x], v;
 			v = (s0[x] - hx) * i0;
@@ -353,7 +366,7 @@ HOT static void direction_both(const struct horizon_offsets *o, int j0, int j1,
 		}
 	}
 	for (; j < j1; j++) {
-		const float *restrict s = h - (ptrdiff_t)o->a[j] * stride - o->b[j];
+		const float *restrict s = sample_at(o, j, h, stride);
 		float id = o->inv_d[j];
 		for (int x = 0; x < m; x++) {
 			float v = (s[x] - h[x]) * id;
@@ -406,16 +419,17 @@ void horizon_row(const struct horizon_offsets *o, const float *c,
 				add_atan(tmin, m, -1.0f, sum_down);
 		}
 		/* svf = 1 - mean sin; openness = degrees(pi/2 - mean gamma). */
+		const float half_pi = 1.5707963267948966f, deg = 57.295779513082323f;
 		for (int x = 0; x < m; x++) {
 			bool nodata = isnan(h[x]);
 			if (out->svf)
 				out->svf[x0 + x] = nodata ? NAN : 1.0f - sum_sin[x] * inv_n;
 			if (out->openness)
-				out->openness[x0 + x] = nodata ? NAN :
-				    (1.5707963267948966f - sum_up[x] * inv_n) * 57.295779513082323f;
+				out->openness[x0 + x] =
+				    nodata ? NAN : (half_pi - sum_up[x] * inv_n) * deg;
 			if (out->openness_negative)
-				out->openness_negative[x0 + x] = nodata ? NAN :
-				    (1.5707963267948966f - sum_down[x] * inv_n) * 57.295779513082323f;
+				out->openness_negative[x0 + x] =
+				    nodata ? NAN : (half_pi - sum_down[x] * inv_n) * deg;
 		}
 	}
 }
@@ -511,12 +525,15 @@ int horizon_raster(const struct horizon_params *p, const float *z, int w,
 				}
 			}
 			size_t at = (size_t)y * w;
-			struct horizon_out row = {
-				out->svf ? out->svf + at : NULL,
-				out->openness ? out->openness + at : NULL,
-				out->openness_negative ? out->openness_negative + at : NULL,
-			};
-			horizon_row(&o, block + (size_t)(y + halo) * bw + halo, bw, w, &row);
+			struct horizon_out row = { NULL, NULL, NULL };
+			if (out->svf)
+				row.svf = out->svf + at;
+			if (out->openness)
+				row.openness = out->openness + at;
+			if (out->openness_negative)
+				row.openness_negative = out->openness_negative + at;
+			horizon_row(&o, block + (size_t)(y + halo) * bw + halo, bw, w,
+			            &row);
 		}
 		if (have)
 			horizon_offsets_free(&o);

@@ -96,9 +96,10 @@ static inline float **horizon_out_slot(struct horizon_out *out,
 	       q == HORIZON_OPENNESS ? &out->openness : &out->openness_negative;
 }
 
-/* The quantities OUT asks for, of W cells of one row.  C points at the row's first cell in a padded block whose rows are
- * STRIDE floats apart: every C[-a STRIDE - b + x] for x in [0, W) and
- * (a, b) in O must be readable and hold the height there (raster or
+/* The quantities OUT asks for, of W cells of one row.  C points at the
+ * row's first cell in a padded block whose rows are STRIDE floats apart:
+ * every C[-a STRIDE - b + x] for x in [0, W) and (a, b) in O must be
+ * readable and hold the height there (raster or
  * mirrored, NaN at nodata): rows -O->reach_y .. +O->reach_y around the
  * row, columns -O->reach_x .. W - 1 + O->reach_x.  The result of a cell
  * depends on its own samples only, never on W or on which thread runs
