@@ -194,6 +194,13 @@ static void case_offsets(void)
 	CHECK(horizon_check(&p) == -1, "0 directions accepted");
 	p = (struct horizon_params){ 10, 16, 4 };
 	CHECK(horizon_check(&p) == -1, "noise 4 accepted");
+	/* A pixel 1e-6 as wide as the reference (a pole) would reach 1e7
+	 * columns: refused, not overflowed. */
+	p = (struct horizon_params){ 10, 16, 0 };
+	CHECK(horizon_offsets_make(&p, 30, 30e-6, 30, &o) == -1,
+	      "a reach of 1e7 pixels accepted");
+	CHECK(horizon_halo(&p, 30, (double[]){ 30, 30e-6 }, (double[]){ 30, 30 }, 2) == -1,
+	      "a halo of 1e7 pixels accepted");
 	CASE_END("offsets: RVT_py's horizon_shift_vector(12, 5, 2) and (16, 10, 1)");
 }
 

@@ -101,6 +101,24 @@ void horizon_offsets_free(struct horizon_offsets *o)
 	memset(o, 0, sizeof(*o));
 }
 
+/* Room for CAP samples in O's arrays (keeping the first M). */
+static int offsets_grow(struct horizon_offsets *o, size_t cap)
+{
+	int *a = realloc(o->a, sizeof(int) * cap);
+	if (a)
+		o->a = a;
+	int *b = a ? realloc(o->b, sizeof(int) * cap) : NULL;
+	if (b)
+		o->b = b;
+	double *d = b ? realloc(o->d, sizeof(double) * cap) : NULL;
+	if (d)
+		o->d = d;
+	float *inv = d ? realloc(o->inv_d, sizeof(float) * cap) : NULL;
+	if (inv)
+		o->inv_d = inv;
+	return inv ? 0 : -1;
+}
+
 int horizon_offsets_make(const struct horizon_params *p, double ref,
                          double dx, double dy, struct horizon_offsets *o)
 {
@@ -115,27 +133,25 @@ int horizon_offsets_make(const struct horizon_params *p, double ref,
 	int n = p->directions;
 	double rmin = horizon_rmin(p);
 	int steps = steps_of(p, rmin);
-	size_t cap = (size_t)n * (size_t)steps;
-	struct sample *s = malloc(sizeof(*s) * (size_t)steps);
-	o->n = n;
-	o->start = malloc(sizeof(int) * (size_t)(n + 1));
-	o->a = malloc(sizeof(int) * cap);
-	o->b = malloc(sizeof(int) * cap);
-	o->d = malloc(sizeof(double) * cap);
-	o->inv_d = malloc(sizeof(float) * cap);
-	if (!s || !o->start || !o->a || !o->b || !o->d || !o->inv_d) {
-		free(s);
-		horizon_offsets_free(o);
-		error_set("out of memory");
-		return -1;
-	}
-	o->ref = ref;
-	o->dx = dx;
-	o->dy = dy;
 	/* Pixels per reference pixel; exactly 1 on square pixels, so that the
 	 * products below are RVT_py's to the last bit there. */
 	double fx = ref / dx, fy = ref / dy;
-	int m = 0;
+	if (p->radius * fmax(fx, fy) > HORIZON_MAX_REACH) {
+		error_set("the horizon search would reach %.0f pixels (pixels of "
+		          "%g x %g m, reference %g m): at most %d", p->radius *
+		          fmax(fx, fy), dx, dy, ref, HORIZON_MAX_REACH);
+		return -1;
+	}
+	struct sample *s = malloc(sizeof(*s) * (size_t)steps);
+	size_t cap = (size_t)steps;
+	o->n = n;
+	o->start = malloc(sizeof(int) * (size_t)(n + 1));
+	if (!s || !o->start || offsets_grow(o, cap) < 0)
+		goto oom;
+	o->ref = ref;
+	o->dx = dx;
+	o->dy = dy;
+	size_t m = 0;
 	for (int k = 0; k < n; k++) {
 		/* The angle as numpy forms it, (2 pi / n) * k, and its cosine
 		 * and sine correctly rounded (glibc); the rounding below is
@@ -154,7 +170,12 @@ int horizon_offsets_make(const struct horizon_params *p, double ref,
 			ns++;
 		}
 		qsort(s, (size_t)ns, sizeof(*s), sample_cmp);
-		o->start[k] = m;
+		if (m + (size_t)ns > cap) {
+			cap = 2 * cap > m + (size_t)ns ? 2 * cap : m + (size_t)ns;
+			if (offsets_grow(o, cap) < 0)
+				goto oom;
+		}
+		o->start[k] = (int)m;
 		for (int i = 0; i < ns; i++) {
 			if (i > 0 && s[i].a == s[i - 1].a && s[i].b == s[i - 1].b)
 				continue;
@@ -170,9 +191,14 @@ int horizon_offsets_make(const struct horizon_params *p, double ref,
 			m++;
 		}
 	}
-	o->start[n] = m;
+	o->start[n] = (int)m;
 	free(s);
 	return 0;
+oom:
+	free(s);
+	horizon_offsets_free(o);
+	error_set("out of memory");
+	return -1;
 }
 
 int horizon_halo(const struct horizon_params *p, double ref, const double *dx,

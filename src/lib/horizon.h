@@ -40,6 +40,8 @@ struct horizon_params {
 
 #define HORIZON_MAX_DIRECTIONS 360
 #define HORIZON_MAX_RADIUS 10000.0
+/* The farthest a search may reach, in pixels along x or y. */
+#define HORIZON_MAX_REACH 20000
 
 /* Whether P is in range (else -1 with error_set()). */
 int horizon_check(const struct horizon_params *p);
@@ -68,7 +70,9 @@ struct horizon_offsets {
  * from north, and r = rmin, rmin + 1/3, ... up to R,
  *     a = rint(r cos theta * REF / DY),  b = rint(r sin theta * REF / DX),
  * duplicates and (0, 0) removed, d = sqrt((a DY)^2 + (b DX)^2).  0, or
- * -1 with error_set().  Free with horizon_offsets_free(). */
+ * -1 with error_set() (also where R REF / DX or R REF / DY exceeds
+ * HORIZON_MAX_REACH: pixels far narrower than the reference, as at a
+ * pole, are the caller's to cap).  Free with horizon_offsets_free(). */
 int horizon_offsets_make(const struct horizon_params *p, double ref,
                          double dx, double dy, struct horizon_offsets *o);
 void horizon_offsets_free(struct horizon_offsets *o);
