@@ -7,36 +7,46 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -std=c11 -Wall -Wextra -Wno-unused-parameter $(OPENMP_CFLAGS) \
 	$(OPT_CFLAGS) \
 	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
-AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src
+AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src/lib
 AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_FLAGS)
 CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
 
-# The shading core: never prints, never exits, knows nothing of argv.
+# The shading core (src/lib): never prints, never exits, knows nothing of
+# argv.  Its headers are the only ones the tests and the CLI include from
+# it.
 noinst_LIBRARIES = libexshade.a
 libexshade_a_SOURCES = \
-	src/exshade.h src/error.c src/mem.h src/mem.c \
-	src/dem.h src/dem.c \
-	src/spacing.h src/spacing.c \
-	src/normals.h src/normals.c \
-	src/plan.h src/plan.c \
-	src/shade.h src/shade.c src/shade_lambert.c src/shade_cosine.c \
-	src/shade_toon.c src/shade_exaggerated.c src/shade_multidirectional.c \
-	src/shade_combined.c src/shade_igor.c src/shade_curvature.c \
-	src/smooth.h src/smooth.c src/gauss.h src/gauss.c src/convolve_variant.h src/smooth_exact.c \
-	src/smooth_pyramid.h src/smooth_pyramid.c \
-	src/tiles.h src/tiles.c src/team.h src/team.c src/render.h src/render.c \
-	src/output.h src/output.c src/exr.h src/exr.c \
-	src/colormap.h src/colormap.c src/colormap2d.h src/colormap2d.c \
-	src/compose.h src/compose.c src/attention.h src/attention.c \
-	src/principal.h src/principal.c src/overview.h src/overview.c \
-	src/timing.h src/timing.c
+	src/lib/exshade.h src/lib/error.c src/lib/mem.h src/lib/mem.c \
+	src/lib/dem.h src/lib/dem.c \
+	src/lib/spacing.h src/lib/spacing.c \
+	src/lib/normals.h src/lib/normals.c \
+	src/lib/plan.h src/lib/plan.c \
+	src/lib/shade.h src/lib/shade.c src/lib/shade_lambert.c src/lib/shade_cosine.c \
+	src/lib/shade_toon.c src/lib/shade_exaggerated.c src/lib/shade_multidirectional.c \
+	src/lib/shade_combined.c src/lib/shade_igor.c src/lib/shade_curvature.c \
+	src/lib/grid.h src/lib/grid.c \
+	src/lib/smooth.h src/lib/smooth.c src/lib/gauss.h src/lib/gauss.c \
+	src/lib/convolve_variant.h src/lib/smooth_exact.c \
+	src/lib/smooth_pyramid.h src/lib/smooth_pyramid.c \
+	src/lib/tiles.h src/lib/tiles.c src/lib/team.h src/lib/team.c \
+	src/lib/render.h src/lib/render.c src/lib/render_parts.h \
+	src/lib/render_plan.c src/lib/render_single.c src/lib/render_multiscale.c \
+	src/lib/region.h src/lib/region.c src/lib/prefetch.h src/lib/prefetch.c \
+	src/lib/output.h src/lib/output.c src/lib/exr.h src/lib/exr.c \
+	src/lib/colormap.h src/lib/colormap.c src/lib/colormap2d.h src/lib/colormap2d.c \
+	src/lib/compose.h src/lib/compose.c src/lib/attention.h src/lib/attention.c \
+	src/lib/principal.h src/lib/principal.c src/lib/overview.h src/lib/overview.c \
+	src/lib/timing.h src/lib/timing.c
 
-# The command line front end.
+# The command line front end (src/cli): the only code that prints.
 bin_PROGRAMS = exshade
-exshade_SOURCES = src/main.c src/opt.h src/opt.c src/msg.h src/msg.c \
-	src/explain.h src/explain.c src/colours.h src/colours.c \
-	src/tune.h src/tune.c
-nodist_exshade_SOURCES = src/tune_files.c
+exshade_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/src/cli
+exshade_SOURCES = src/cli/main.c src/cli/opt.h src/cli/opt.c \
+	src/cli/opt_table.h src/cli/opt_table.c src/cli/opt_value.c \
+	src/cli/msg.h src/cli/msg.c \
+	src/cli/explain.h src/cli/explain.c src/cli/colours.h src/cli/colours.c \
+	src/cli/tune.h src/cli/tune.c
+nodist_exshade_SOURCES = src/cli/tune_files.c
 exshade_LDADD = $(CORE_LIBS)
 
 # The tuning page (--tune): its HTML, script and shaders are files of
@@ -44,10 +54,10 @@ exshade_LDADD = $(CORE_LIBS)
 TUNE_FILES = $(srcdir)/tune/page.html $(srcdir)/tune/tune.js \
 	$(srcdir)/tune/quad.glsl $(srcdir)/tune/shade.glsl \
 	$(srcdir)/tune/colour.glsl
-src/tune_files.c: $(TUNE_FILES) $(srcdir)/tune/embed.awk
-	$(AM_V_GEN)$(MKDIR_P) src && \
+src/cli/tune_files.c: $(TUNE_FILES) $(srcdir)/tune/embed.awk
+	$(AM_V_GEN)$(MKDIR_P) src/cli && \
 	$(AWK) -f $(srcdir)/tune/embed.awk $(TUNE_FILES) > $@-t && mv $@-t $@
-CLEANFILES = src/tune_files.c
+CLEANFILES = src/cli/tune_files.c
 EXTRA_DIST = $(TUNE_FILES) tune/embed.awk tune/README.md
 
 dist_man_MANS = man/exshade.1
@@ -100,7 +110,7 @@ EXTRA_DIST += tests/valgrind-exshade tests/valgrind.supp tests/valgrind-features
 # libclang-rt-14-dev (Debian 12).
 TSAN_CC = clang
 TSAN_FLAGS = -g -O1 -fsanitize=thread -fopenmp -fno-omit-frame-pointer -std=c11 \
-	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src \
+	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src/lib -I$(top_srcdir)/src/cli \
 	-fno-math-errno -fno-trapping-math -ffp-contract=off \
 	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
 TSAN_TESTS = tests/cli_threaded.sh tests/cli_georef.sh tests/cli_pipes.sh
@@ -135,26 +145,31 @@ CLEANFILES += tests/tsan/exshade tests/tsan/probe.tif tests/tsan/probe.err
 FUZZ_SECONDS = 60
 FUZZ_CC = clang
 FUZZ_FLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src \
+	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src/lib -I$(top_srcdir)/src/cli \
 	$(GDAL_CFLAGS) -Wno-unknown-pragmas
-FUZZ_CORE = src/error.c src/mem.c src/normals.c src/plan.c src/shade.c \
-	src/shade_lambert.c src/shade_cosine.c src/shade_toon.c \
-	src/shade_exaggerated.c src/shade_multidirectional.c src/shade_combined.c \
-	src/shade_igor.c src/shade_curvature.c src/smooth.c src/gauss.c src/smooth_exact.c \
-	src/smooth_pyramid.c src/tiles.c src/team.c src/render.c src/attention.c src/principal.c \
-	src/timing.c
+FUZZ_CORE = src/lib/error.c src/lib/mem.c src/lib/normals.c src/lib/plan.c \
+	src/lib/shade.c src/lib/shade_lambert.c src/lib/shade_cosine.c \
+	src/lib/shade_toon.c src/lib/shade_exaggerated.c \
+	src/lib/shade_multidirectional.c src/lib/shade_combined.c \
+	src/lib/shade_igor.c src/lib/shade_curvature.c src/lib/grid.c \
+	src/lib/smooth.c src/lib/gauss.c src/lib/smooth_exact.c \
+	src/lib/smooth_pyramid.c src/lib/tiles.c src/lib/team.c \
+	src/lib/render.c src/lib/render_plan.c src/lib/render_single.c \
+	src/lib/render_multiscale.c src/lib/region.c src/lib/prefetch.c \
+	src/lib/attention.c src/lib/principal.c src/lib/timing.c
 fuzz:
 	mkdir -p tests/fuzz/bin tests/fuzz/run/options tests/fuzz/run/render \
 		tests/fuzz/run/colormap
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_options \
-		$(srcdir)/tests/fuzz/fuzz_options.c $(srcdir)/src/opt.c $(srcdir)/src/msg.c \
+		$(srcdir)/tests/fuzz/fuzz_options.c $(srcdir)/src/cli/opt.c \
+		$(srcdir)/src/cli/opt_table.c $(srcdir)/src/cli/opt_value.c $(srcdir)/src/cli/msg.c \
 		$(addprefix $(srcdir)/,$(FUZZ_CORE)) $(GDAL_LIBS) -lm
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_render \
 		$(srcdir)/tests/fuzz/fuzz_render.c $(addprefix $(srcdir)/,$(FUZZ_CORE)) \
 		$(GDAL_LIBS) -lm
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_colormap \
-		$(srcdir)/tests/fuzz/fuzz_colormap.c $(srcdir)/src/colormap.c \
-		$(srcdir)/src/error.c -lm
+		$(srcdir)/tests/fuzz/fuzz_colormap.c $(srcdir)/src/lib/colormap.c \
+		$(srcdir)/src/lib/error.c -lm
 	cp $(srcdir)/tests/fuzz/corpus/options/* tests/fuzz/run/options/
 	cp $(srcdir)/tests/fuzz/corpus/colormap/* tests/fuzz/run/colormap/
 	cp $(srcdir)/tests/fuzz/corpus/render/* tests/fuzz/run/render/

@@ -324,31 +324,31 @@ static void case_reflect(void)
 {
 	CASE_BEGIN();
 	/* n = 5:  ... 1 0 | 0 1 2 3 4 | 4 3 ... */
-	CHECK_INT(gauss_reflect(-1, 5), 0);
-	CHECK_INT(gauss_reflect(-2, 5), 1);
-	CHECK_INT(gauss_reflect(0, 5), 0);
-	CHECK_INT(gauss_reflect(3, 5), 3);
-	CHECK_INT(gauss_reflect(4, 5), 4);
-	CHECK_INT(gauss_reflect(5, 5), 4);
-	CHECK_INT(gauss_reflect(6, 5), 3);
-	CHECK_INT(gauss_reflect(-5, 5), 4);
-	CASE_END("gauss_reflect: -1 -> 0, -2 -> 1, n -> n-1, n+1 -> n-2");
+	CHECK_INT(grid_reflect(-1, 5), 0);
+	CHECK_INT(grid_reflect(-2, 5), 1);
+	CHECK_INT(grid_reflect(0, 5), 0);
+	CHECK_INT(grid_reflect(3, 5), 3);
+	CHECK_INT(grid_reflect(4, 5), 4);
+	CHECK_INT(grid_reflect(5, 5), 4);
+	CHECK_INT(grid_reflect(6, 5), 3);
+	CHECK_INT(grid_reflect(-5, 5), 4);
+	CASE_END("grid_reflect: -1 -> 0, -2 -> 1, n -> n-1, n+1 -> n-2");
 	CASE_BEGIN();
 	/* n = 3, indices -6..8, repeated mirrors:
 	 *   0 1 2 2 1 0 | 0 1 2 | 2 1 0 0 1 2 */
 	const int want[] = { 0, 1, 2, 2, 1, 0, 0, 1, 2, 2, 1, 0, 0, 1, 2 };
 	for (int i = -6; i <= 8; i++)
-		CHECK_INT(gauss_reflect(i, 3), want[i + 6]);
+		CHECK_INT(grid_reflect(i, 3), want[i + 6]);
 	for (int i = -9; i <= 9; i++)
-		CHECK_INT(gauss_reflect(i, 1), 0);
-	CHECK_INT(gauss_reflect(-1000001, 4), 0);   /* 2n periodic */
-	CASE_END("gauss_reflect repeats when the kernel is wider than the "
+		CHECK_INT(grid_reflect(i, 1), 0);
+	CHECK_INT(grid_reflect(-1000001, 4), 0);   /* 2n periodic */
+	CASE_END("grid_reflect repeats when the kernel is wider than the "
 	         "raster (n 3, n 1)");
 }
 
 /* The reflected index by walking: step from inside, bouncing off the
  * half-sample mirrors at -1/2 and n - 1/2 (independent of the modulo
- * arithmetic of gauss_reflect). */
+ * arithmetic of grid_reflect). */
 static int walk_reflect(int i, int n)
 {
 	int pos = 0, dir = i >= 0 ? 1 : -1;
@@ -374,8 +374,8 @@ static void case_blur(void)
 	CASE_BEGIN();
 	int bad = 0;
 	for (int i = -25; i <= 25; i++)
-		bad += walk_reflect(i, W) != gauss_reflect(i, W) ||
-		       walk_reflect(i, 1) != gauss_reflect(i, 1);
+		bad += walk_reflect(i, W) != grid_reflect(i, W) ||
+		       walk_reflect(i, 1) != grid_reflect(i, 1);
 	CHECK_INT(bad, 0);
 	/* the kernel (radius 8) is wider than the raster: folded per axis */
 	struct gauss kx, ky;
@@ -465,8 +465,8 @@ static void case_blur_bits(void)
 					const float *row = in + (size_t)y * W;
 					float a = k[r] * row[x];
 					for (int t = 1; t <= r; t++)
-						a += k[r + t] * (row[gauss_reflect(x - t, W)] +
-						                 row[gauss_reflect(x + t, W)]);
+						a += k[r + t] * (row[grid_reflect(x - t, W)] +
+						                 row[grid_reflect(x + t, W)]);
 					xp[y * W + x] = a;
 				}
 			const float *ks = ky.k;   /* folded where the kernel is wider */
@@ -475,8 +475,8 @@ static void case_blur_bits(void)
 				for (int x = 0; x < W; x++) {
 					float a = ks[rs] * xp[y * W + x];
 					for (int t = 1; t <= rs; t++)
-						a += ks[rs + t] * (xp[gauss_reflect(y - t, h) * W + x] +
-						                   xp[gauss_reflect(y + t, h) * W + x]);
+						a += ks[rs + t] * (xp[grid_reflect(y - t, h) * W + x] +
+						                   xp[grid_reflect(y + t, h) * W + x]);
 					float o = out[y * W + x];
 					bad += memcmp(&a, &o, sizeof a) != 0;
 				}

@@ -10,7 +10,6 @@
 #include "exshade.h"
 #include "gauss.h"
 #include "mem.h"
-#include "smooth.h"
 #include "team.h"
 
 int gauss_kernel(double sigma, float **kern)

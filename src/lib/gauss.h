@@ -2,6 +2,8 @@
 #ifndef GAUSS_H
 #define GAUSS_H
 
+#include "grid.h"
+
 /* Sampled Gaussian of width SIGMA truncated at 4 sigma, normalised to sum
  * 1: taps kern[0..2R], centre kern[R].  Returns R, or -1 (error_set). */
 int gauss_kernel(double sigma, float **kern);
@@ -19,24 +21,10 @@ struct gauss {
 int gauss_make(double sigma, int n, struct gauss *g);
 void gauss_free(struct gauss *g);
 
-/* Index I reflected half-sample symmetrically into 0..N-1
- * (... c b a | a b c ...), repeatedly when the kernel is wider than N. */
-static inline int gauss_reflect(int i, int n)
-{
-	int period = 2 * n;
-	int m = i % period;
-	if (m < 0)
-		m += period;
-	return m < n ? m : period - 1 - m;
-}
-
-struct grid;
-
 /* OUT = IN blurred by KX along x then KY along y on grid G (see
  * smooth.h: reflecting at the raster's edges, clamping at the region's).
  * Only the cells within NEED (NULL: all) are computed.  IN and OUT may
  * not alias. */
-struct rect;
 /* The same for NP planes INS[k] -> OUTS[k] at once (one team for all). */
 int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
                       const struct grid *g, const struct rect *need,
@@ -44,7 +32,6 @@ int gauss_blur_planes(const float *const *ins, float *const *outs, int np,
 /* The same with output cell (x, y) at OUTS[k][(y - OY) OSTRIDE + x - OX]
  * (NEED's cells only, within those bounds); DONE (or NULL) is told of
  * the rows as every plane of them is made (smooth.h). */
-struct rows_done;
 int gauss_blur_into(const float *const *ins, float *const *outs, int np,
                     const struct grid *g, const struct rect *need,
                     const struct gauss *kx, const struct gauss *ky,

@@ -64,12 +64,21 @@ enum opt_result { OPT_RUN, OPT_EXIT_OK, OPT_EXIT_USAGE };
 enum opt_result opt_parse(int argc, char **argv, struct options *o);
 void opt_free(struct options *o);
 
-/* Strict number parsing: the whole text, finite, within [LO, HI].
- * Returns 0, or -1 with error_set() naming OPTION. */
+/* Numbers whose range is open at one end use the nearest double. */
+#define OPT_BIG 1e300
+
+/* Strict number parsing (opt_value.c): the whole text, finite, within
+ * [LO, HI] (OPT_POSITIVE: (0, HI]).  Returns 0, or -1 with error_set()
+ * naming OPTION. */
 int opt_number(const char *option, const char *text, double lo, double hi,
                double *out);
+int opt_positive(const char *option, const char *text, double hi,
+                 double *out);
 int opt_integer(const char *option, const char *text, long lo, long hi,
                 int *out);
+/* WANT numbers "A,B,..." (as the parser joins a multi-value option's
+ * values) into V. */
+int opt_numbers(const char *option, const char *text, int want, double *v);
 /* A size in bytes: a number with an optional K, M, G or T (powers of
  * 1024) and an optional B ("512M", "2GiB", "1048576"). */
 int opt_size(const char *option, const char *text, double lo, double *out);

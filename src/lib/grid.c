@@ -1,20 +1,12 @@
-/* smooth.c - the table of smoothing methods and field storage. */
+/* grid.c - a region's place in its raster, its ground, its edges. */
 #include <math.h>
-#include <stdlib.h>
-#include <string.h>
+#include <stddef.h>
 
-#include "exshade.h"
-#include "gauss.h"
-#include "mem.h"
-#include "smooth.h"
-
-const struct smooth_method *const smooth_methods[] = {
-	&smooth_pyramid, &smooth_exact, NULL,
-};
+#include "grid.h"
 
 int grid_index(int i, int x0, int n, int nr)
 {
-	int p = gauss_reflect(x0 + i, nr) - x0;
+	int p = grid_reflect(x0 + i, nr) - x0;
 	return p < 0 ? 0 : p >= n ? n - 1 : p;
 }
 
@@ -24,35 +16,6 @@ struct rect rect_grow(struct rect r, int e, int w, int h)
 		                  r.y0 - e > 0 ? r.y0 - e : 0,
 		                  r.x1 + e < w ? r.x1 + e : w,
 		                  r.y1 + e < h ? r.y1 + e : h };
-}
-
-const struct smooth_method *smooth_find(const char *name)
-{
-	for (int i = 0; smooth_methods[i]; i++)
-		if (strcmp(smooth_methods[i]->name, name) == 0)
-			return smooth_methods[i];
-	return NULL;
-}
-
-int field_alloc(struct field *f, size_t n, int with_weight)
-{
-	f->p = mem_alloc(n * sizeof(float));
-	f->q = f->p ? mem_alloc(n * sizeof(float)) : NULL;
-	f->w = with_weight && f->q ? mem_alloc(n * sizeof(float)) : NULL;
-	if (!f->p || !f->q || (with_weight && !f->w)) {
-		field_free(f);
-		error_set("out of memory (%zu cells)", n);
-		return -1;
-	}
-	return 0;
-}
-
-void field_free(struct field *f)
-{
-	mem_release(f->p);
-	mem_release(f->q);
-	mem_release(f->w);
-	f->p = f->q = f->w = NULL;
 }
 
 void ground_init(struct ground *gr, int rw, int rh, const double *fx,
