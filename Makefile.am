@@ -36,7 +36,9 @@ libexshade_a_SOURCES = \
 	src/lib/colormap.h src/lib/colormap.c src/lib/colormap2d.h src/lib/colormap2d.c \
 	src/lib/compose.h src/lib/compose.c src/lib/attention.h src/lib/attention.c \
 	src/lib/principal.h src/lib/principal.c src/lib/overview.h src/lib/overview.c \
-	src/lib/timing.h src/lib/timing.c
+	src/lib/timing.h src/lib/timing.c \
+	src/lib/horizon.h src/lib/horizon.c src/lib/stretch.h src/lib/stretch.c \
+	src/lib/blend.h src/lib/blend.c src/lib/aerial.h src/lib/aerial.c
 
 # The command line front end (src/cli): the only code that prints.
 bin_PROGRAMS = exshade

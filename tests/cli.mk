@@ -12,5 +12,5 @@ CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_curvature.sh tests/cli_tune.sh tests/cli_threaded.sh \
 	tests/cli_ground.sh tests/cli_gdaldem.sh
 TESTS += $(CLI_TESTS)
-EXTRA_DIST += $(CLI_TESTS) tests/lib.sh tests/tune_compare.py
+EXTRA_DIST += $(CLI_TESTS) tests/lib.sh tests/tune_compare.py tests/rvt_reference.py
 check_DATA = samples/radial-hill.tif

@@ -1,7 +1,7 @@
 # Unit tests of the pure parts of the core (tests/unit_*.c).
 UNIT_TESTS = tests/unit_normals tests/unit_spacing tests/unit_shade \
 	tests/unit_render tests/unit_colormap tests/unit_exr tests/unit_compose \
-	tests/unit_team
+	tests/unit_team tests/unit_horizon tests/unit_blend
 TESTS += $(UNIT_TESTS)
 check_PROGRAMS += $(UNIT_TESTS)
 
@@ -22,18 +22,8 @@ tests_unit_compose_LDADD = $(CORE_LIBS)
 tests_unit_team_SOURCES = tests/unit_team.c tests/unit.h
 tests_unit_team_LDADD = $(CORE_LIBS)
 
-# The horizon search, blends, stretch and aerial perspective (src/lib/):
-# built into the tests from their sources until libexshade_a_SOURCES
-# lists src/lib/horizon.c, blend.c, stretch.c and aerial.c.
-UNIT_TESTS_LIB = tests/unit_horizon tests/unit_blend
-TESTS += $(UNIT_TESTS_LIB)
-check_PROGRAMS += $(UNIT_TESTS_LIB)
 tests_unit_horizon_SOURCES = tests/unit_horizon.c tests/unit.h \
-	tests/ref_svf.c tests/ref_svf.h src/lib/horizon.c src/lib/horizon.h
-tests_unit_horizon_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/src/lib
+	tests/ref_svf.c tests/ref_svf.h
 tests_unit_horizon_LDADD = $(CORE_LIBS)
-tests_unit_blend_SOURCES = tests/unit_blend.c tests/unit.h \
-	src/lib/blend.c src/lib/blend.h src/lib/stretch.c src/lib/stretch.h \
-	src/lib/aerial.c src/lib/aerial.h
-tests_unit_blend_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/src/lib
+tests_unit_blend_SOURCES = tests/unit_blend.c tests/unit.h
 tests_unit_blend_LDADD = $(CORE_LIBS)
