@@ -24,6 +24,8 @@ libexshade_a_SOURCES = \
 	src/lib/shade.h src/lib/shade.c src/lib/shade_lambert.c src/lib/shade_cosine.c \
 	src/lib/shade_toon.c src/lib/shade_exaggerated.c src/lib/shade_multidirectional.c \
 	src/lib/shade_combined.c src/lib/shade_igor.c src/lib/shade_curvature.c \
+	src/lib/shade_svf.c src/lib/shade_openness.c src/lib/shade_openness_negative.c \
+	src/lib/shade_slope.c \
 	src/lib/grid.h src/lib/grid.c \
 	src/lib/smooth.h src/lib/smooth.c src/lib/gauss.h src/lib/gauss.c \
 	src/lib/convolve_variant.h src/lib/smooth_exact.c \
@@ -31,6 +33,7 @@ libexshade_a_SOURCES = \
 	src/lib/tiles.h src/lib/tiles.c src/lib/team.h src/lib/team.c \
 	src/lib/render.h src/lib/render.c src/lib/render_parts.h \
 	src/lib/render_plan.c src/lib/render_single.c src/lib/render_multiscale.c \
+	src/lib/render_stack.c \
 	src/lib/region.h src/lib/region.c src/lib/prefetch.h src/lib/prefetch.c \
 	src/lib/output.h src/lib/output.c src/lib/exr.h src/lib/exr.c \
 	src/lib/colormap.h src/lib/colormap.c src/lib/colormap2d.h src/lib/colormap2d.c \
@@ -153,12 +156,15 @@ FUZZ_CORE = src/lib/error.c src/lib/mem.c src/lib/normals.c src/lib/plan.c \
 	src/lib/shade.c src/lib/shade_lambert.c src/lib/shade_cosine.c \
 	src/lib/shade_toon.c src/lib/shade_exaggerated.c \
 	src/lib/shade_multidirectional.c src/lib/shade_combined.c \
-	src/lib/shade_igor.c src/lib/shade_curvature.c src/lib/grid.c \
+	src/lib/shade_igor.c src/lib/shade_curvature.c src/lib/shade_svf.c \
+	src/lib/shade_openness.c src/lib/shade_openness_negative.c \
+	src/lib/shade_slope.c src/lib/grid.c \
 	src/lib/smooth.c src/lib/gauss.c src/lib/smooth_exact.c \
 	src/lib/smooth_pyramid.c src/lib/tiles.c src/lib/team.c \
 	src/lib/render.c src/lib/render_plan.c src/lib/render_single.c \
-	src/lib/render_multiscale.c src/lib/region.c src/lib/prefetch.c \
-	src/lib/attention.c src/lib/principal.c src/lib/timing.c
+	src/lib/render_multiscale.c src/lib/render_stack.c src/lib/region.c \
+	src/lib/prefetch.c src/lib/attention.c src/lib/principal.c src/lib/timing.c \
+	src/lib/horizon.c src/lib/stretch.c src/lib/blend.c src/lib/aerial.c
 fuzz:
 	mkdir -p tests/fuzz/bin tests/fuzz/run/options tests/fuzz/run/render \
 		tests/fuzz/run/colormap

@@ -1,9 +1,11 @@
 # CLI and reference tests (tests/*.sh and their helper programs).
-check_PROGRAMS += tests/rastercmp tests/ref_exaggerated
+check_PROGRAMS += tests/rastercmp tests/ref_exaggerated tests/ref_relief
 tests_rastercmp_SOURCES = tests/rastercmp.c
 tests_rastercmp_LDADD = $(GDAL_LIBS) -lm
 tests_ref_exaggerated_SOURCES = tests/ref_exaggerated.c
 tests_ref_exaggerated_LDADD = $(GDAL_LIBS) $(PROJ_LIBS) -lm
+tests_ref_relief_SOURCES = tests/ref_relief.c tests/ref_svf.c tests/ref_svf.h
+tests_ref_relief_LDADD = $(GDAL_LIBS) $(PROJ_LIBS) -lm
 
 CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_reference.sh tests/cli_explain.sh tests/cli_options.sh \

@@ -24,9 +24,19 @@ int ref_svf(const double *z, int w, int h, const double *dx, const double *dy,
             double ref, double radius, int n, int noise,
             enum ref_svf_quantity q, double *out)
 {
+	return ref_svf_window(z, w, h, dx, dy, ref, radius, n, noise, q, 0, 0, w,
+	                      h, out);
+}
+
+int ref_svf_window(const double *z, int w, int h, const double *dx,
+                   const double *dy, double ref, double radius, int n,
+                   int noise, enum ref_svf_quantity q, int x0, int y0, int ww,
+                   int wh, double *out)
+{
 	static const double percent[4] = { 0, 10, 20, 40 };
 	if (w < 1 || h < 1 || !(ref > 0) || !(radius >= 1) || n < 1 ||
-	    noise < 0 || noise > 3 || (!dx) != (!dy))
+	    noise < 0 || noise > 3 || (!dx) != (!dy) || x0 < 0 || y0 < 0 ||
+	    ww < 1 || wh < 1 || x0 + ww > w || y0 + wh > h)
 		return -1;
 	/* rmin = max(round_half_even(R * percent / 100), 1); nearbyint rounds
 	 * half to even in the default rounding mode. */
@@ -34,15 +44,16 @@ int ref_svf(const double *z, int w, int h, const double *dx, const double *dy,
 	/* The steps rmin, rmin + 1/3, ... up to R. */
 	int steps = (int)floor(3 * (radius - rmin) + 1e-9) + 1;
 	double sign = q == REF_OPENNESS_NEGATIVE ? -1 : 1;
-	for (int i = 0; i < h; i++) {
+	for (int i = y0; i < y0 + wh; i++) {
 		double sx = dx ? dx[i] : ref, sy = dy ? dy[i] : ref;
 		/* Ground offsets (in reference pixels) to pixels: REF / spacing,
 		 * exactly 1 on square pixels. */
 		double fx = ref / sx, fy = ref / sy;
-		for (int j = 0; j < w; j++) {
+		for (int j = x0; j < x0 + ww; j++) {
+			double *o = out + (size_t)(i - y0) * ww + (j - x0);
 			double hc = sign * z[(size_t)i * w + j];
 			if (isnan(hc)) {
-				out[(size_t)i * w + j] = NAN;
+				*o = NAN;
 				continue;
 			}
 			double svf = 0, sum_gamma = 0;
@@ -73,7 +84,7 @@ int ref_svf(const double *z, int w, int h, const double *dx, const double *dy,
 				svf += 1 - sin(fmax(gamma, 0));
 				sum_gamma += gamma;
 			}
-			out[(size_t)i * w + j] = q == REF_SVF ? svf / n :
+			*o = q == REF_SVF ? svf / n :
 			    (M_PI / 2 - sum_gamma / n) * 180 / M_PI;
 		}
 	}

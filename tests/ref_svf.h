@@ -21,6 +21,13 @@ int ref_svf(const double *z, int w, int h, const double *dx, const double *dy,
             double ref, double radius, int n, int noise,
             enum ref_svf_quantity q, double *out);
 
+/* The same for the cells of the WW x WH window at (X0, Y0) only, into
+ * OUT (WW x WH), the raster around it read as context. */
+int ref_svf_window(const double *z, int w, int h, const double *dx,
+                   const double *dy, double ref, double radius, int n,
+                   int noise, enum ref_svf_quantity q, int x0, int y0, int ww,
+                   int wh, double *out);
+
 /* numpy's reflect: index I of an axis of N cells mirrored about the edge
  * cells without repeating them, repeatedly (period 2 (N - 1)). */
 int ref_svf_reflect(int i, int n);

@@ -20,6 +20,7 @@
 #include "dem.h"
 #include "exshade.h"
 #include "explain.h"
+#include "horizon.h"
 #include "msg.h"
 #include "opt.h"
 #include "output.h"
@@ -299,8 +300,75 @@ static void make_job(const struct options *o, struct dem *d,
 	job->shade2 = job->shade;
 	shade_light(o->azimuth2, o->altitude, job->shade2.l);
 	job->heights = o->tint != NULL;
-	job->layers = o->layers;
+	job->layers = o->layers && job->method->multiscale;
 	job->principal = o->principal;
+}
+
+/* The analytic methods and the stack (method.md 10-12) into JOB: the
+ * search's radius in reference pixels, the stretches, the layers (into
+ * LAYERS, which must outlive the job), and whether plane 0 is the
+ * quantity itself.  0 or -1. */
+static int make_stack(const struct options *o, struct dem *d,
+                      const struct spacing *sp, struct render_job *job,
+                      struct render_layer *layers)
+{
+	job->ref = sp->ref;
+	job->horizon.radius = o->radius_unit > 0
+	                    ? o->radius * o->radius_unit / sp->ref : o->radius;
+	job->horizon.directions = o->directions;
+	job->horizon.noise = o->noise;
+	if (o->radius_unit > 0 && !(job->horizon.radius >= 1 &&
+	                            job->horizon.radius <= HORIZON_MAX_RADIUS)) {
+		error_set("--radius %g%s is %g pixels of %g m: out of range (1 to "
+		          "%g pixels)", o->radius, o->radius_suffix,
+		          job->horizon.radius, sp->ref, HORIZON_MAX_RADIUS);
+		return -1;
+	}
+	if (horizon_check(&job->horizon) < 0)
+		return -1;
+	/* gdaldem slope's own divisors under -s (the pixel size, then the
+	 * scale), so that -m slope is its floats; else each row's spacing. */
+	job->slope.zt = job->zt;
+	job->slope.zfactor = job->zfactor;
+	if (sp->kind == SPACING_SCALE && sp->xscale == sp->yscale) {
+		job->slope.ewres = fabs(d->gt[1]);
+		job->slope.nsres = fabs(d->gt[5]);
+		job->slope.scale = sp->xscale;
+	}
+	if (shade_analytic(job->method)) {
+		stretch_default(job->method->name, &job->stretch);
+		if (o->has_stretch &&
+		    stretch_set_range(&job->stretch, o->stretch[0], o->stretch[1]) < 0)
+			return -1;
+	}
+	for (int i = 0; i < o->nlayers; i++) {
+		const struct opt_layer *ol = &o->layer[i];
+		struct render_layer *l = &layers[i];
+		memset(l, 0, sizeof *l);
+		l->method = shade_find(ol->method);
+		l->shade = job->shade;
+		l->stretch = (struct stretch){ 0, 1, false };
+		if (shade_analytic(l->method))
+			stretch_default(l->method->name, &l->stretch);
+		if (ol->has_range &&
+		    stretch_set_range(&l->stretch, ol->lo, ol->hi) < 0)
+			return -1;
+		l->mode = (enum blend_mode)ol->mode;
+		l->opacity = ol->opacity;
+	}
+	job->layer = layers;
+	job->nlayers = o->nlayers;
+	job->layer_tones = o->layers && (o->nlayers > 0 ||
+	                                 shade_analytic(job->method));
+	bool float_out = output_is_exr(o->format) || o->type == GDT_Float32;
+	job->quantity = shade_analytic(job->method) && float_out &&
+	                o->nlayers == 0 && o->aerial == 0 && !o->colormap &&
+	                !o->colormap2d && !o->tint;
+	job->aerial = o->aerial;
+	if (o->aerial > 0 && !o->explain &&
+	    dem_range(d, &job->zmin, &job->zmax) < 0)
+		return -1;
+	return 0;
 }
 
 /* Attention (--focus): the focus in raster pixels, and how distances are
@@ -337,6 +405,7 @@ static void make_compose(const struct options *o, const struct render_job *job,
 	k->plane_z = job->heights ? n++ : -1;
 	k->plane_extra = n;
 	k->extra = render_planes(job) - n;
+	k->rvt_byte = o->preset && strcmp(o->preset, "vat") == 0;
 }
 
 /* INPUT "-": standard input, read whole into GDAL's memory file system
@@ -378,10 +447,13 @@ static int slurp_stdin(void)
  * detail terms, "base", "detail00" ... (the second light's end in
  * "_az2"); zero-padded so that EXR's alphabetical order is the bands'
  * order. */
+#define MAX_NAMES (2 * (XS_MAX_SCALES + 1) + RENDER_MAX_LAYERS + 1)
+#define MAX_META 12
+
 struct names {
-	char text[2 * (XS_MAX_SCALES + 1)][24];
-	const char *names[2 * (XS_MAX_SCALES + 1)];
-	char *meta[8];
+	char text[MAX_NAMES][40];
+	const char *names[MAX_NAMES];
+	char *meta[MAX_META];
 	char **metadata;
 };
 
@@ -399,11 +471,18 @@ static void make_names(const struct options *o, const struct render_job *job,
 				         suffix);
 			n->names[k] = n->text[k];
 		}
+	/* The stack's tones: "layer00_lambert" (the bottom), "layer01_..",
+	 * after the terms in EXR's alphabetical order too. */
+	for (int i = 0; job->layer_tones && i <= job->nlayers; i++, k++) {
+		snprintf(n->text[k], sizeof n->text[k], "layer%02d_%s", i,
+		         i == 0 ? job->method->name : job->layer[i - 1].method->name);
+		n->names[k] = n->text[k];
+	}
 	/* Provenance, so that a layered file can be re-weighted knowingly:
 	 * with --layers and in every EXR. */
 	memset(n->meta, 0, sizeof n->meta);
 	n->metadata = NULL;
-	if (!job->layers && !output_is_exr(o->format))
+	if (!job->layers && !job->layer_tones && !output_is_exr(o->format))
 		return;
 	char w[64 * (XS_MAX_SCALES + 1)] = "";
 	for (int i = 0; job->method->multiscale && i <= b; i++)
@@ -426,12 +505,38 @@ static void make_names(const struct options *o, const struct render_job *job,
 			"layers=base = k_b (n_b . l), detailNN = k_i c_i for i = NN; "
 			"c = clamp(1/2 + 1/2 (base + sum of detailNN), 0, 1); "
 			"weights lists k_0 .. k_b");
+	if (render_stacked(job)) {
+		char st[1024] = "";
+		for (int i = 0; i < job->nlayers; i++) {
+			const struct render_layer *l = &job->layer[i];
+			snprintf(st + strlen(st), sizeof st - strlen(st),
+			         "%s%s %s %.9g over %.9g..%.9g%s", i ? "; " : "",
+			         l->method->name, blend_mode_name(l->mode), l->opacity,
+			         l->stretch.lo, l->stretch.hi,
+			         l->stretch.invert ? " inverted" : "");
+		}
+		if (job->nlayers)
+			n->meta[m++] = CPLStrdup(CPLSPrintf("stack=%s", st));
+		n->meta[m++] = CPLStrdup(CPLSPrintf(
+			"horizon=radius %.9g px of %.9g m, %d directions, noise removal %d",
+			job->horizon.radius, job->ref, job->horizon.directions,
+			job->horizon.noise));
+		if (shade_analytic(job->method))
+			n->meta[m++] = CPLStrdup(CPLSPrintf(
+				"stretch=%.9g..%.9g%s%s", job->stretch.lo, job->stretch.hi,
+				job->stretch.invert ? " inverted" : "",
+				job->quantity ? " (band 1 is the quantity itself)" : ""));
+		if (job->aerial > 0)
+			n->meta[m++] = CPLStrdup(CPLSPrintf(
+				"aerial=%.9g over heights %.9g..%.9g", job->aerial, job->zmin,
+				job->zmax));
+	}
 	n->metadata = n->meta;
 }
 
 static void free_names(struct names *n)
 {
-	for (int i = 0; i < 8; i++)
+	for (int i = 0; i < MAX_META; i++)
 		CPLFree(n->meta[i]);
 }
 
@@ -505,6 +610,9 @@ static int run(const struct options *o)
 	if (make_ground(o, d, sp, &ground, &sigma1) < 0)
 		goto fail;
 	make_job(o, d, sp, &ground, sigma1, win, &job);
+	struct render_layer layers[RENDER_MAX_LAYERS];
+	if (make_stack(o, d, sp, &job, layers) < 0)
+		goto fail;
 	struct attention attention;
 	if (o->has_focus) {
 		make_attention(o, d, sp, &attention);
@@ -515,7 +623,7 @@ static int run(const struct options *o)
 	make_compose(o, &job, &colours, &compose);
 	make_names(o, &job, &names);
 	int nbands = compose_bands(&compose);
-	struct output_band bands[3 + 1 + 2 * (XS_MAX_SCALES + 1)];
+	struct output_band bands[3 + 1 + MAX_NAMES];
 	compose_describe(&compose, names.names, bands);
 	/* The composed tile, and the output's band of rows, encoded (or its
 	 * encoded tile, when it is tiled and tiles are cut on its blocks). */

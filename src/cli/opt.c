@@ -11,6 +11,7 @@
 #include <cpl_string.h>
 #include <gdal.h>
 
+#include "blend.h"
 #include "compose.h"
 #include "exshade.h"
 #include "msg.h"
@@ -63,6 +64,57 @@ static void defaults(struct options *o)
 	o->gamma = 2.2;
 	o->blend = COMPOSE_MULTIPLY;
 	o->tune_size = 1024;
+	o->radius = 10;
+	o->radius_suffix = "";
+	o->directions = 16;
+}
+
+/* --preset vat: RVT's "Archaeological (VAT)" for general terrain
+ * (method.md 11), every value one that an option given says otherwise
+ * keeps: the bottom -m lambert at 315, 35, Zevenbergen-Thorne's
+ * gradient; slope luminosity 0.5 over 0..50 (inverted), positive
+ * openness overlay 1 over 68..93, svf multiply 0.25 over 0.7..1, below
+ * the --layer ones; R 10, 16 directions, no noise removal (the
+ * defaults). */
+static int apply_preset(struct options *o)
+{
+	if (!o->preset)
+		return 0;
+	static const struct opt_layer vat[] = {
+		{ "slope", BLEND_LUMINOSITY, 0.5, true, 0, 50 },
+		{ "openness", BLEND_OVERLAY, 1.0, true, 68, 93 },
+		{ "svf", BLEND_MULTIPLY, 0.25, true, 0.7, 1 },
+	};
+	int n = (int)(sizeof vat / sizeof vat[0]);
+	if (o->nlayers + n > OPT_MAX_LAYERS) {
+		error_set("--preset vat: its %d layers and %d --layer make more "
+		          "than %d", n, o->nlayers, OPT_MAX_LAYERS);
+		return -1;
+	}
+	memmove(o->layer + n, o->layer, sizeof o->layer[0] * (size_t)o->nlayers);
+	memcpy(o->layer, vat, sizeof vat);
+	o->nlayers += n;
+	if (!o->has_method)
+		o->method = "lambert";
+	if (!o->has_azimuth)
+		o->azimuth = 315;
+	if (!o->has_altitude)
+		o->altitude = 35;
+	if (!o->has_alg)
+		o->zt = true;
+	return 0;
+}
+
+/* Whether the stack (-m and the layers) has a method that searches the
+ * horizon. */
+static bool stack_searches(const struct options *o)
+{
+	if (shade_horizon(shade_find(o->method)))
+		return true;
+	for (int i = 0; i < o->nlayers; i++)
+		if (shade_horizon(shade_find(o->layer[i].method)))
+			return true;
+	return false;
 }
 
 /* gdaldem's -combined, -multidirectional, -igor (or --variant) choose
@@ -164,10 +216,34 @@ static int check_combinations(const struct options *o)
 		          "needs a multiscale method (exaggerated)", o->method);
 		return -1;
 	}
+	const struct shade_method *m = shade_find(o->method);
+	if (!stack_searches(o) &&
+	    (o->has_radius || o->has_directions || o->has_noise)) {
+		error_set("%s: applies only to the horizon search (-m or --layer "
+		          "svf, openness, openness-negative)",
+		          o->has_radius ? "--radius" : o->has_directions
+		                      ? "--directions" : "--noise-removal");
+		return -1;
+	}
+	if (o->has_stretch && !shade_analytic(m)) {
+		error_set("--stretch: -m %s gives a tone, not a quantity to "
+		          "stretch (svf, openness, openness-negative, slope)",
+		          o->method);
+		return -1;
+	}
+	if (o->colormap2d && (shade_analytic(m) || o->nlayers > 0 ||
+	                      o->aerial > 0)) {
+		error_set("--colormap2d: %s", shade_analytic(m)
+		          ? "-m is not lit: the 2D map needs two lights"
+		          : "the 2D map's two lights take no layers or aerial "
+		            "perspective");
+		return -1;
+	}
 	if (o->layers) {
-		if (!shade_find(o->method)->multiscale) {
+		if (!m->multiscale && !shade_analytic(m) && o->nlayers == 0) {
 			error_set("--layers: -m %s has a single term; layers need a "
-			          "multiscale method (exaggerated)", o->method);
+			          "multiscale method (exaggerated), an analytic one or "
+			          "--layer", o->method);
 			return -1;
 		}
 		if (!exr && o->type != GDT_Float32) {
@@ -342,7 +418,8 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 	o->output = rest == 2 ? argv[optind + 1] : NULL;
 	if (!o->has_format && !o->tune && o->output)
 		o->format = format_for(o->output);
-	if (resolve_variant(o) < 0 || check_combinations(o) < 0) {
+	if (resolve_variant(o) < 0 || apply_preset(o) < 0 ||
+	    check_combinations(o) < 0) {
 		msg_error("%s", error_message());
 		return OPT_EXIT_USAGE;
 	}

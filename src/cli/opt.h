@@ -5,6 +5,17 @@
 #include <stdbool.h>
 #include <gdal.h>
 
+/* A --layer METHOD:MODE:OPACITY[:LO:HI] (method.md 11). */
+struct opt_layer {
+	const char *method;
+	int mode;                   /* enum blend_mode */
+	double opacity;
+	bool has_range;
+	double lo, hi;
+};
+
+#define OPT_MAX_LAYERS 16
+
 struct options {
 	const char *input, *output;
 	const char *method;
@@ -13,6 +24,7 @@ struct options {
 	double scale;               /* 0: from the CRS */
 	double xscale, yscale;      /* -xscale, -yscale; 0: not given */
 	bool zt;                    /* -alg ZevenbergenThorne */
+	bool has_alg, has_azimuth, has_altitude;
 	bool has_method;            /* -m given */
 	const char *variant;        /* the method a gdaldem flag names */
 	const char *variant_flag;   /* that flag, for messages */
@@ -23,6 +35,19 @@ struct options {
 	double sigma_unit;          /* --sigma's metres per unit; 0: pixels */
 	const char *sigma_suffix;   /* as given: "", "m", "km" or "ft" */
 	int band;
+	/* the analytic methods and the stack (method.md 10-12) */
+	double radius;              /* --radius: pixels, or with RADIUS_UNIT */
+	double radius_unit;         /* metres per unit; 0: pixels */
+	const char *radius_suffix;  /* as given: "", "m", "km" or "ft" */
+	bool has_radius;
+	int directions, noise;
+	bool has_directions, has_noise;
+	double stretch[2];          /* --stretch LO,HI */
+	bool has_stretch;
+	struct opt_layer layer[OPT_MAX_LAYERS];   /* --layer, bottom to top */
+	int nlayers;
+	const char *preset;         /* --preset: "vat", or NULL */
+	double aerial;              /* --aerial S; 0: off */
 	/* colour */
 	double azimuth2;            /* the second light (2D colour maps) */
 	bool has_azimuth2;

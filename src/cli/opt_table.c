@@ -8,8 +8,10 @@
 #include <cpl_string.h>
 #include <gdal.h>
 
+#include "blend.h"
 #include "compose.h"
 #include "exshade.h"
+#include "horizon.h"
 #include "opt_table.h"
 #include "shade.h"
 #include "smooth.h"
@@ -89,10 +91,10 @@ static int take_version(const struct opt_entry *e, const char *label,
 static int take_method(const struct opt_entry *e, const char *label,
                        const char *arg, struct options *o)
 {
+	char names[256];
 	if (!shade_find(arg)) {
-		error_set("-m: unknown method '%s' (exaggerated, toon, cosine, "
-		          "lambert, multidirectional, combined, igor, curvature)",
-		          arg);
+		error_set("-m: unknown method '%s' (%s)", arg,
+		          shade_names(names, sizeof names));
 		return -1;
 	}
 	o->method = arg;
@@ -103,6 +105,7 @@ static int take_method(const struct opt_entry *e, const char *label,
 static int take_alg(const struct opt_entry *e, const char *label,
                     const char *arg, struct options *o)
 {
+	o->has_alg = true;
 	if (strcasecmp(arg, "Horn") == 0)
 		o->zt = false;
 	else if (strcasecmp(arg, "ZevenbergenThorne") == 0)
@@ -163,40 +166,151 @@ static int take_smooth(const struct opt_entry *e, const char *label,
 	return 0;
 }
 
-/* --sigma: a bare number (pixels of the reference spacing), or a ground
- * width with its unit: m, km, ft (method.md 3b). */
-static int take_sigma(const struct opt_entry *e, const char *label,
-                      const char *arg, struct options *o)
+/* A bare number (pixels of the reference spacing, at most PIXELS), or a
+ * ground width with its unit: m, km, ft (method.md 3b), for OPTION:
+ * *VALUE, *UNIT (metres per unit, 0 for pixels) and *SUFFIX. */
+static int ground_width(const char *option, const char *arg, double pixels,
+                        double *value, double *unit, const char **suffix)
 {
 	static const struct { const char *suffix; double metres; } units[] = {
 		{ "km", 1000.0 }, { "ft", 0.3048 }, { "m", 1.0 },
 	};
 	size_t n = strlen(arg);
-	o->sigma_unit = 0;
-	o->sigma_suffix = "";
+	*unit = 0;
+	*suffix = "";
 	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
 		size_t k = strlen(units[i].suffix);
 		if (n > k && strcmp(arg + n - k, units[i].suffix) == 0) {
 			char num[64];
 			if (n - k >= sizeof num) {
-				error_set("--sigma: '%s' is not a number", arg);
+				error_set("%s: '%s' is not a number", option, arg);
 				return -1;
 			}
 			memcpy(num, arg, n - k);
 			num[n - k] = '\0';
-			o->sigma_unit = units[i].metres;
-			o->sigma_suffix = units[i].suffix;
-			if (opt_number("--sigma", num, -1e12, 1e12, &o->sigma) < 0) {
-				error_set("--sigma: '%s' is not a number of pixels, or of "
-				          "m, km or ft", arg);
+			*unit = units[i].metres;
+			*suffix = units[i].suffix;
+			if (opt_number(option, num, -1e12, 1e12, value) < 0) {
+				error_set("%s: '%s' is not a number of pixels, or of "
+				          "m, km or ft", option, arg);
 				return -1;
 			}
-			return opt_positive("--sigma", num, 1e12, &o->sigma);
+			return opt_positive(option, num, 1e12, value);
 		}
 	}
-	return opt_positive("--sigma", arg, 1e6, &o->sigma);
+	return opt_positive(option, arg, pixels, value);
 }
 
+/* --sigma: a bare number (pixels of the reference spacing), or a ground
+ * width with its unit: m, km, ft (method.md 3b). */
+static int take_sigma(const struct opt_entry *e, const char *label,
+                      const char *arg, struct options *o)
+{
+	return ground_width("--sigma", arg, 1e6, &o->sigma, &o->sigma_unit,
+	                    &o->sigma_suffix);
+}
+
+/* --radius: the same, the horizon search's (method.md 10). */
+static int take_radius(const struct opt_entry *e, const char *label,
+                       const char *arg, struct options *o)
+{
+	return ground_width("--radius", arg, HORIZON_MAX_RADIUS, &o->radius,
+	                    &o->radius_unit, &o->radius_suffix);
+}
+
+/* --stretch LO,HI. */
+static int take_stretch(const struct opt_entry *e, const char *label,
+                        const char *arg, struct options *o)
+{
+	if (opt_numbers("--stretch", arg, 2, o->stretch) < 0)
+		return -1;
+	if (o->stretch[0] == o->stretch[1]) {
+		error_set("--stretch: %g,%g is no range (LO and HI must differ)",
+		          o->stretch[0], o->stretch[1]);
+		return -1;
+	}
+	return 0;
+}
+
+/* --layer METHOD:MODE:OPACITY[:LO:HI] (method.md 11). */
+static int take_layer(const struct opt_entry *e, const char *label,
+                      const char *arg, struct options *o)
+{
+	char buf[256], *part[6];
+	int n = 0;
+	if (o->nlayers >= OPT_MAX_LAYERS) {
+		error_set("--layer: at most %d layers", OPT_MAX_LAYERS);
+		return -1;
+	}
+	if (strlen(arg) >= sizeof buf) {
+		error_set("--layer: '%.40s...' is too long", arg);
+		return -1;
+	}
+	strcpy(buf, arg);
+	for (char *t = buf; t && n < 6; n++) {
+		part[n] = t;
+		t = strchr(t, ':');
+		if (t)
+			*t++ = '\0';
+	}
+	if (n != 3 && n != 5) {
+		error_set("--layer: '%s' is not METHOD:MODE:OPACITY or "
+		          "METHOD:MODE:OPACITY:LO:HI", arg);
+		return -1;
+	}
+	struct opt_layer *l = &o->layer[o->nlayers];
+	const struct shade_method *m = shade_find(part[0]);
+	char names[256];
+	if (!m) {
+		error_set("--layer: unknown method '%s' (%s)", part[0],
+		          shade_names(names, sizeof names));
+		return -1;
+	}
+	if (m->multiscale) {
+		error_set("--layer: -m %s is multiscale and can only be the bottom "
+		          "of the stack: give it as -m and the others as --layer",
+		          m->name);
+		return -1;
+	}
+	enum blend_mode mode;
+	if (blend_mode_parse(part[1], &mode) < 0) {
+		error_set("--layer: '%s' is not a blend mode (normal, multiply, "
+		          "screen, overlay, soft, luminosity)", part[1]);
+		return -1;
+	}
+	double v[2];
+	if (opt_number("--layer opacity", part[2], 0, 1, &l->opacity) < 0)
+		return -1;
+	l->has_range = n == 5;
+	if (n == 5) {
+		if (opt_number("--layer LO", part[3], -OPT_BIG, OPT_BIG, &v[0]) < 0 ||
+		    opt_number("--layer HI", part[4], -OPT_BIG, OPT_BIG, &v[1]) < 0)
+			return -1;
+		if (v[0] == v[1]) {
+			error_set("--layer: %g:%g is no range (LO and HI must differ)",
+			          v[0], v[1]);
+			return -1;
+		}
+		l->lo = v[0];
+		l->hi = v[1];
+	}
+	l->method = m->name;
+	l->mode = (int)mode;
+	o->nlayers++;
+	return 0;
+}
+
+/* --preset NAME: vat (RVT's VAT for general terrain, method.md 11). */
+static int take_preset(const struct opt_entry *e, const char *label,
+                       const char *arg, struct options *o)
+{
+	if (strcmp(arg, "vat") != 0) {
+		error_set("--preset: '%s' is not a preset (vat)", arg);
+		return -1;
+	}
+	o->preset = "vat";
+	return 0;
+}
 
 static int take_co(const struct opt_entry *e, const char *label,
                    const char *arg, struct options *o)
@@ -328,7 +442,8 @@ static int take_focus(const struct opt_entry *e, const char *label,
 const struct opt_entry opt_table[] = {
 	{ "Shading", "-m, --method", "NAME",
 	  "exaggerated (default), toon, cosine, lambert, multidirectional, "
-	  "combined, igor or curvature",
+	  "combined, igor, curvature, svf, openness, openness-negative or "
+	  "slope",
 	  { "method" }, 'm',
 	  .take = take_method },
 	{ NULL, "-alg, --gradient-alg", "NAME",
@@ -338,11 +453,13 @@ const struct opt_entry opt_table[] = {
 	{ NULL, "-az, --azimuth", "DEG",
 	  "light azimuth, clockwise from north (default 315)",
 	  { "az", "azimuth" }, 0,
-	  .take = take_number, .at = OPT_AT(azimuth), .lo = -OPT_BIG, .hi = OPT_BIG },
+	  .take = take_number, .at = OPT_AT(azimuth), .lo = -OPT_BIG, .hi = OPT_BIG,
+	  .has = OPT_HAS(has_azimuth) },
 	{ NULL, "-alt, --altitude", "DEG",
 	  "light altitude above the horizon, 0..90 (default 45)",
 	  { "alt", "altitude" }, 0,
-	  .take = take_number, .at = OPT_AT(altitude), .lo = 0, .hi = 90 },
+	  .take = take_number, .at = OPT_AT(altitude), .lo = 0, .hi = 90,
+	  .has = OPT_HAS(has_altitude) },
 	{ NULL, "-a, --exaggeration", "A",
 	  "soft-toon gain a, 0..1e9 (default 30; 3 for -m curvature)",
 	  { "exaggeration" }, 'a',
@@ -383,6 +500,38 @@ const struct opt_entry opt_table[] = {
 	  "quarter of the smaller side)", { "focus-radius" }, 0,
 	  .take = take_positive, .at = OPT_AT(focus_radius),
 	  .hi = OPT_BIG },
+	{ "Sky-view factor, openness, slope, layers", "--radius", "R",
+	  "the horizon search's radius: pixels of the finer direction of the "
+	  "centre row, or a ground distance (300m, 1.5km, 1000ft) (default 10)",
+	  { "radius" }, 0,
+	  .take = take_radius, .has = OPT_HAS(has_radius) },
+	{ NULL, "--directions", "N",
+	  "directions of the horizon search, 1..360 (default 16)",
+	  { "directions" }, 0,
+	  .take = take_integer, .at = OPT_AT(directions), .lo = 1,
+	  .hi = HORIZON_MAX_DIRECTIONS, .has = OPT_HAS(has_directions) },
+	{ NULL, "--noise-removal", "L",
+	  "ignore the nearest 0, 10, 20 or 40 % of the radius: level 0..3 "
+	  "(default 0)", { "noise-removal" }, 0,
+	  .take = take_integer, .at = OPT_AT(noise), .lo = 0, .hi = 3,
+	  .has = OPT_HAS(has_noise) },
+	{ NULL, "--stretch", "LO,HI",
+	  "the values of -m's quantity that map to black and white (default "
+	  "RVT's: svf 0.6375,1; openness 60,95; slope 0,50)", { "stretch" }, 0,
+	  .take = take_stretch, .has = OPT_HAS(has_stretch) },
+	{ NULL, "--layer", "METHOD:MODE:OPACITY[:LO:HI]",
+	  "blend METHOD's tone over the render by MODE (normal, multiply, "
+	  "screen, overlay, soft, luminosity) at OPACITY 0..1; repeatable, "
+	  "bottom to top", { "layer" }, 0,
+	  .take = take_layer },
+	{ NULL, "--preset", "NAME",
+	  "vat: RVT's VAT for general terrain (hillshade, slope, openness, "
+	  "svf in layers)", { "preset" }, 0,
+	  .take = take_preset },
+	{ NULL, "--aerial", "S",
+	  "aerial perspective: contrast fades toward lower ground, 0..1 "
+	  "(default 0: off)", { "aerial" }, 0,
+	  .take = take_number, .at = OPT_AT(aerial), .lo = 0, .hi = 1 },
 	{ "Colour", "--colormap", "NAME|FILE",
 	  "colour map of the shading: gray, gamma, gooch, or a gdaldem "
 	  "color-relief file of levels 0..1", { "colormap" }, 0,
@@ -413,7 +562,8 @@ const struct opt_entry opt_table[] = {
 	  "add an alpha band: 0 on nodata, opaque elsewhere", { "alpha" }, 0,
 	  .take = take_flag, .at = OPT_AT(alpha) },
 	{ NULL, "--layers", NULL,
-	  "add one band per term of eq. 5 (EXR or -ot Float32)",
+	  "add one band per term of eq. 5 and per layer's tone (EXR or -ot "
+	  "Float32)",
 	  { "layers" }, 0,
 	  .take = take_flag, .at = OPT_AT(layers) },
 	{ "Geometry", "-z, --zfactor", "F",

@@ -47,7 +47,8 @@ void compose_describe(const struct compose *k, const char *const *names,
 			bands[n++] = (struct output_band){ OUTPUT_COLOUR, rgb[i], ci[i],
 			                                   nv[i] };
 	} else {
-		bands[n++] = (struct output_band){ OUTPUT_SHADE, "Y",
+		bands[n++] = (struct output_band){ k->rvt_byte ? OUTPUT_SHADE_RVT
+		                                               : OUTPUT_SHADE, "Y",
 		                                   GCI_GrayIndex, 0 };
 	}
 	if (k->alpha)

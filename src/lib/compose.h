@@ -24,6 +24,9 @@ struct compose {
 	const struct colormap *tint;     /* by height; NULL: none */
 	enum compose_blend blend;
 	bool alpha;
+	/* The grey band in RVT's 8-bit encoding (OUTPUT_SHADE_RVT), for
+	 * --preset vat. */
+	bool rvt_byte;
 	/* The render's planes: c is plane 0; c' (with MAP2D), the heights
 	 * (with TINT) and the EXTRA planes passed through are at these. */
 	int plane_c2, plane_z, plane_extra, extra;

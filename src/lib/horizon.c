@@ -201,6 +201,42 @@ oom:
 	return -1;
 }
 
+int horizon_reach(const struct horizon_params *p, double ref, double dx,
+                  double dy, int *rx, int *ry)
+{
+	*rx = *ry = 0;
+	if (horizon_check(p) < 0)
+		return -1;
+	if (!(ref > 0) || !(dx > 0) || !(dy > 0) || !isfinite(ref) ||
+	    !isfinite(dx) || !isfinite(dy)) {
+		error_set("the pixel spacing must be positive and finite");
+		return -1;
+	}
+	double fx = ref / dx, fy = ref / dy;
+	if (p->radius * fmax(fx, fy) > HORIZON_MAX_REACH) {
+		error_set("the horizon search would reach %.0f pixels (pixels of "
+		          "%g x %g m, reference %g m): at most %d", p->radius *
+		          fmax(fx, fy), dx, dy, ref, HORIZON_MAX_REACH);
+		return -1;
+	}
+	/* |rint(v)| grows with |v|, and |r cos theta| with r: the farthest
+	 * step reaches farthest, in every direction, as in
+	 * horizon_offsets_make() (the same products). */
+	double rmin = horizon_rmin(p);
+	double r = (steps_of(p, rmin) - 1) / 3.0 + rmin;
+	int n = p->directions;
+	for (int k = 0; k < n; k++) {
+		double theta = (2 * M_PI / n) * k;
+		double a = fabs(nearbyint(cos(theta) * r * fy)),
+		       b = fabs(nearbyint(sin(theta) * r * fx));
+		if (a == 0 && b == 0)
+			continue;
+		*ry = a > *ry ? (int)a : *ry;
+		*rx = b > *rx ? (int)b : *rx;
+	}
+	return 0;
+}
+
 int horizon_halo(const struct horizon_params *p, double ref, const double *dx,
                  const double *dy, int rows)
 {
@@ -214,14 +250,11 @@ int horizon_halo(const struct horizon_params *p, double ref, const double *dx,
 		double sx = dx ? dx[r] : ref, sy = dy ? dy[r] : ref;
 		if (sx == pdx && sy == pdy)
 			continue;
-		struct horizon_offsets o;
-		if (horizon_offsets_make(p, ref, sx, sy, &o) < 0)
+		int rx, ry;
+		if (horizon_reach(p, ref, sx, sy, &rx, &ry) < 0)
 			return -1;
-		if (o.reach_x > halo)
-			halo = o.reach_x;
-		if (o.reach_y > halo)
-			halo = o.reach_y;
-		horizon_offsets_free(&o);
+		halo = rx > halo ? rx : halo;
+		halo = ry > halo ? ry : halo;
 		pdx = sx;
 		pdy = sy;
 	}

@@ -77,6 +77,13 @@ int horizon_offsets_make(const struct horizon_params *p, double ref,
                          double dx, double dy, struct horizon_offsets *o);
 void horizon_offsets_free(struct horizon_offsets *o);
 
+/* The reach of the offsets horizon_offsets_make() would make for P, REF,
+ * DX, DY, without making them: the largest |b| and |a| into *RX, *RY (the
+ * last step's, since rounding is monotonic), in O(n).  0, or -1 with
+ * error_set() where horizon_offsets_make() fails on the parameters. */
+int horizon_reach(const struct horizon_params *p, double ref, double dx,
+                  double dy, int *rx, int *ry);
+
 /* The halo P needs on a raster of ROWS rows spaced DX[r] x DY[r] (both
  * NULL: square pixels of size REF): the largest reach of any row's
  * offsets, x or y, in pixels (R itself on square pixels with an integer

@@ -143,7 +143,7 @@ static int setup_bands(struct output *o)
 			GDALSetDescription(band, b->name);
 		if (s->type == GDT_Float32 && b->kind != OUTPUT_ALPHA)
 			GDALSetRasterNoDataValue(band, o->nodata);
-		else if (b->kind == OUTPUT_SHADE)
+		else if (b->kind == OUTPUT_SHADE || b->kind == OUTPUT_SHADE_RVT)
 			GDALSetRasterNoDataValue(band, 0);
 		CPLPopErrorHandler();
 		CPLErrorReset();
@@ -470,6 +470,9 @@ static void encode(const struct output *o, const struct output_band *b,
 		switch (b->kind) {
 		case OUTPUT_SHADE: /* the rounding gdaldem's Byte output has */
 			v = t == GDT_Byte ? output_byte(c[x]) : output_uint16(c[x]);
+			break;
+		case OUTPUT_SHADE_RVT: /* RVT's, kept off nodata's 0 */
+			v = t == GDT_Byte ? output_byte_rvt(c[x]) : output_uint16(c[x]);
 			break;
 		case OUTPUT_COLOUR:
 			v = (int)(full * (c[x] != c[x] ? b->fill : c[x]) + 0.5);

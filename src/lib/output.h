@@ -11,11 +11,15 @@
 #include <stdbool.h>
 #include <gdal.h>
 
+#include "stretch.h"
+
 /* What a band holds, which decides its encoding (method.md section 6):
  * values in [0, 1], NaN at nodata. */
 enum output_kind {
 	OUTPUT_SHADE,    /* grey shading: Byte 1 + round(254 v), 0 = nodata;
 	                  * UInt16 1 + round(65534 v); Float32 v, NaN */
+	OUTPUT_SHADE_RVT, /* as OUTPUT_SHADE but Byte in RVT's 8-bit encoding:
+	                  * max(1, trunc(255.9999 v)), 0 = nodata */
 	OUTPUT_COLOUR,   /* a colour component: round(255 v), round(65535 v),
 	                  * v; at nodata FILL (integer types) or NaN (Float32) */
 	OUTPUT_ALPHA,    /* 0 or 1: 0 / 255 / 65535, 0 / 1 */
@@ -98,6 +102,13 @@ char *output_temp_name(const char *path);
 static inline unsigned char output_byte(float c)
 {
 	return c != c ? 0 : (unsigned char)(1 + (int)(254.0f * c + 0.5f));
+}
+/* RVT's 8-bit encoding (stretch_byte_rvt()), 0 for nodata, and 1 for
+ * the valid tones RVT gives 0 (below 1/256), which would read as nodata. */
+static inline unsigned char output_byte_rvt(float c)
+{
+	unsigned char b = stretch_byte_rvt(c);
+	return c != c ? 0 : b < 1 ? 1 : b;
 }
 static inline unsigned short output_uint16(float c)
 {

@@ -32,6 +32,7 @@ int region_slopes_open(struct slopes *s, int w)
 	s->mid = s->rows + pw;
 	s->down = s->rows + 2 * pw;
 	s->last = -2;
+	s->curved = false;
 	s->zx = malloc(sizeof(double) * pw);
 	s->zy = malloc(sizeof(double) * pw);
 	s->hl = malloc(sizeof(double) * pw);
@@ -188,7 +189,7 @@ static void slopes_of_rows(const struct region *r, struct slopes *s, int y,
 		            iy, s->zx, s->zy);
 		normals_bound_slopes(s->zx, s->zy, g->w);
 	}
-	if (j->method->curved)
+	if (j->method->curved || s->curved)
 		normals_curvature_row(up, mid, down, g->w, Y == 0, Y == H - 1, left,
 		                      right, j->zfactor, j->dx[Y], j->dy[Y], j->zt,
 		                      s->hl);

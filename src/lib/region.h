@@ -33,6 +33,7 @@ struct slopes {
 	float *up, *mid, *down;    /* the three padded rows of ROWS */
 	int last;                  /* the region row they are for, or -2 */
 	double *zx, *zy, *hl;
+	bool curved;               /* HL also when the job's method has none */
 };
 
 /* Scratch for rows W cells wide: 0, or -1 (with error_set()). */

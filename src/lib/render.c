@@ -50,9 +50,12 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	 * buffer of their own for single-scale methods, which read the
 	 * heights to the end; into the same buffer for multiscale ones, once
 	 * their finest field is made (prefetch_heights_done()). */
-	bool share = j.method->multiscale, ahead = t.nx * t.ny > 1;
+	bool stacked = render_stacked(&j);
+	bool share = j.method->multiscale && !stacked, ahead = t.nx * t.ny > 1;
 	/* Each tile is flushed while the next renders (tile_write). */
 	struct tile_write pending = { 0 };
+	if (stacked && render_horizon_halo(&j) < 0)
+		goto cleanup;
 	if (!band ||
 	    region_open(&r, &j, &t, j.holes, true) < 0 ||
 	    (ahead && region_open(&pf.r, &j, &t, j.holes, !share) < 0))
@@ -105,11 +108,18 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 				pending.set = false;
 			}
 			float *dst = j.block_sink ? band : band + (cx0 - wx);
+			/* The bottom's renderer, then the stack's pass (which
+			 * makes a single-scale bottom itself). */
+			int rcx = cx0 - r.g.x0, rcy = cy0 - r.g.y0;
 			int c = j.method->multiscale
-			      ? render_multiscale_region(&r, cx0 - r.g.x0, cy0 - r.g.y0, cw, ch,
-			                          dst, bw, bplane, &pr)
-			      : render_single_region(&r, cx0 - r.g.x0, cy0 - r.g.y0, cw, ch,
-			                      dst, bw, bplane, &pr);
+			      ? render_multiscale_region(&r, rcx, rcy, cw, ch, dst, bw,
+			                                 bplane, &pr)
+			      : stacked ? 0
+			      : render_single_region(&r, rcx, rcy, cw, ch, dst, bw, bplane,
+			                             &pr);
+			if (c == 0 && stacked)
+				c = render_stack_region(&r, rcx, rcy, cw, ch, dst, bw, bplane,
+				                        &pr);
 			if (c < 0)
 				goto cleanup;
 			if (j.steep_limit > 0 && r.steepest > j.steep_limit) {

@@ -10,7 +10,10 @@
 #include <gdal.h>
 
 #include "attention.h"
+#include "blend.h"
+#include "horizon.h"
 #include "shade.h"
+#include "stretch.h"
 #include "smooth.h"
 #include "tiles.h"
 
@@ -35,6 +38,19 @@ typedef int (*render_block_sink)(void *data, int x, int y, int w, int h,
                                  const float *c, size_t stride, size_t plane);
 typedef int (*render_block_flush)(void *data);
 
+/* A layer of the stack (method.md 11): METHOD's tone (its stretch for an
+ * analytic method), lit by SHADE for a shading, over the result below
+ * it by MODE at OPACITY. */
+struct render_layer {
+	const struct shade_method *method;   /* not a multiscale one */
+	struct shade_params shade;
+	struct stretch stretch;
+	enum blend_mode mode;
+	double opacity;
+};
+
+#define RENDER_MAX_LAYERS 16
+
 struct render_job {
 	int w, h;                  /* the raster */
 	const double *dx, *dy;     /* ground spacing per raster row */
@@ -57,6 +73,26 @@ struct render_job {
 	int lights;                /* 1 (or 0) or 2 */
 	struct shade_params shade2;
 	bool heights, layers;
+	/* The analytic methods (method.md 10): the bottom's stretch, the
+	 * horizon search's parameters (R in pixels of REF, the reference
+	 * spacing, the finer direction of the raster's centre row) and the
+	 * slope's (SLOPE's ewres and nsres 0: each row's dx, dy).  QUANTITY:
+	 * plane 0 is the bottom's quantity itself, not its tone (Float32
+	 * output of an analytic method alone). */
+	struct stretch stretch;
+	struct horizon_params horizon;
+	double ref;
+	struct shade_slope_params slope;
+	bool quantity;
+	/* The stack over the bottom's tone, bottom to top (method.md 11),
+	 * and with LAYER_TONES each layer's tone as a plane of its own (the
+	 * bottom's first). */
+	const struct render_layer *layer;
+	int nlayers;
+	bool layer_tones;
+	/* Aerial perspective (method.md 12): strength 0..1 (0: off) and the
+	 * whole raster's valid heights ZMIN..ZMAX (as read, before -z). */
+	double aerial, zmin, zmax;
 	/* Principal-direction light adjustment (principal.h): the strength S
 	 * (s = S sigma_i^2, sigma_i in ground units); 0 for none. */
 	double principal;
@@ -112,6 +148,19 @@ int render_first_coarse(const struct render_job *job);
 
 /* The number of planes delivered per pixel. */
 int render_planes(const struct render_job *job);
+
+/* Whether the render's tones pass through the stack (render_stack.c):
+ * an analytic method, layers or aerial perspective. */
+bool render_stacked(const struct render_job *job);
+
+/* The tone of level ground of method M lit by P (stretched by S for an
+ * analytic method): what aerial perspective fades toward. */
+double render_flat_tone(const struct shade_method *m,
+                        const struct shade_params *p, const struct stretch *s);
+
+/* The reach of the job's horizon search, pixels (0 without one), and
+ * how many planes a pixel carries for the stack's layers. */
+int render_horizon_halo(const struct render_job *job);
 
 /* The tiling a job will use (for --explain and the tests). */
 void render_plan(const struct render_job *job, struct tiles *t);

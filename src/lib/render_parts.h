@@ -17,6 +17,7 @@ struct planes {
 	int lights;            /* 1 or 2 */
 	int z;                 /* heights, or -1 */
 	int layers;            /* light L's terms from LAYERS + L (b + 1), or -1 */
+	int tones;             /* the stack's tones, bottom first, or -1 */
 	int n;
 };
 
@@ -30,6 +31,11 @@ static inline struct planes render_planes_of(const struct render_job *job)
 	if (job->layers && job->method->multiscale) {
 		p.layers = p.n;
 		p.n += p.lights * (job->shade.b + 1);
+	}
+	p.tones = -1;
+	if (job->layer_tones) {
+		p.tones = p.n;
+		p.n += 1 + job->nlayers;
 	}
 	return p;
 }
@@ -79,6 +85,13 @@ int render_single_region(struct region *r, int cx, int cy, int cw, int ch,
 int render_multiscale_region(struct region *r, int cx, int cy, int cw,
                              int ch, float *band, size_t bstride,
                              size_t bplane, struct progress *pr);
+
+/* The stack's pass over the core (render_stack.c): the analytic bottom,
+ * the layers and aerial perspective, after the bottom's own renderer
+ * (none for an analytic bottom).  0 or -1. */
+int render_stack_region(struct region *r, int cx, int cy, int cw, int ch,
+                        float *band, size_t bstride, size_t bplane,
+                        struct progress *pr);
 
 /* The window a job renders: the whole raster when it has none. */
 void render_window(const struct render_job *job, int *x0, int *y0, int *w,

@@ -4,6 +4,9 @@
 #include "plan.h"
 #include "render_parts.h"
 
+/* The tiles' memory of a single-scale render with the horizon search. */
+#define STACK_MEM (96.0 * 1024 * 1024)
+
 /* Bytes of working memory per region pixel: measured peaks, divided out
  * (tests/bench/scale reports them). */
 static double bytes_per_px(const struct render_job *job)
@@ -12,6 +15,9 @@ static double bytes_per_px(const struct render_job *job)
 	 * buffer (at most the region) and what the sink holds of it */
 	double common = 8.0 + (job->block_sink ? 4.0 * render_planes_of(job).n +
 	                                         job->tile_bytes : 0.0);
+	/* the horizon search's view of the heights (the core and its reach) */
+	if (render_horizon_halo(job) > 0)
+		common += 4.0;
 	if (!job->method->multiscale)
 		return common;
 	/* base and two live scales (2 channels, 3 with holes; two fields in
@@ -33,15 +39,22 @@ static double bytes_per_px(const struct render_job *job)
 	return common + 4.0 * (fields * ch + term + 5.5);
 }
 
+/* The context a region needs around its core: the smoothing's, and the
+ * horizon search's reach (its view is mirrored from the region's cells
+ * at the raster's edges); the widest of the stack's levels. */
 static int job_halo(const struct render_job *job)
 {
+	int halo = render_horizon_halo(job);
+	if (halo < 0)
+		halo = 0;     /* bad parameters: render_run() says so */
 	if (!job->method->multiscale)
-		return 0;
+		return halo;
 	double sigma[XS_MAX_SCALES + 1];
 	for (int i = 0; i <= job->shade.b; i++)
 		sigma[i] = plan_sigma(i, job->sigma1);
 	struct ground gr = render_ground(job);
-	return job->smooth->halo(sigma, job->shade.b, &gr) + 2;
+	int h = job->smooth->halo(sigma, job->shade.b, &gr) + 2;
+	return h > halo ? h : halo;
 }
 
 void render_window(const struct render_job *job, int *x0, int *y0, int *w,
@@ -60,12 +73,21 @@ void render_plan(const struct render_job *job, struct tiles *t)
 	(void)wx;
 	(void)wy;
 	double mem = job->mem_limit;
-	/* Single-scale methods stream: strips of at most 512 rows. */
-	if (!job->method->multiscale && (mem <= 0 || mem > 512.0 * 12 * ww))
+	/* Single-scale methods stream: strips of at most 512 rows; with the
+	 * horizon search, tiles of at most STACK_MEM, whose halo the cost
+	 * model weighs against its work. */
+	int hh = render_horizon_halo(job);
+	if (!job->method->multiscale && hh <= 0 &&
+	    (mem <= 0 || mem > 512.0 * 12 * ww))
 		mem = 512.0 * 12 * ww;
+	if (!job->method->multiscale && hh > 0 && (mem <= 0 || mem > STACK_MEM))
+		mem = STACK_MEM;
 	/* Work per region pixel: about 5 ns per term of eq. 5 (measured on
-	 * one core); single-scale methods only stream. */
+	 * one core); single-scale methods only stream; the search about
+	 * 0.03 ns per sample of a direction. */
 	double sec = job->method->multiscale ? 5e-9 * (job->shade.b + 4) : 1e-9;
+	if (hh > 0)
+		sec += 3e-11 * job->horizon.directions * 3 * job->horizon.radius;
 	tiles_plan(job->w, job->h, ww, wh, job_halo(job), bytes_per_px(job),
 	           job->block_sink ? job->band_bytes : 4.0 * render_planes_of(job).n, mem,
 	           sec, job->block_sink ? job->align_w : 0,

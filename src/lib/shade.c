@@ -1,5 +1,6 @@
 /* shade.c - the table of shading methods and the light vector. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "output.h"
@@ -8,6 +9,7 @@
 const struct shade_method *const shade_methods[] = {
 	&shade_exaggerated, &shade_toon, &shade_cosine, &shade_lambert,
 	&shade_multidirectional, &shade_combined, &shade_igor, &shade_curvature,
+	&shade_svf, &shade_openness, &shade_openness_negative, &shade_slope,
 	NULL,
 };
 
@@ -17,6 +19,17 @@ const struct shade_method *shade_find(const char *name)
 		if (strcmp(shade_methods[i]->name, name) == 0)
 			return shade_methods[i];
 	return NULL;
+}
+
+const char *shade_names(char *buf, size_t size)
+{
+	size_t n = 0;
+	buf[0] = '\0';
+	for (int i = 0; shade_methods[i] && n < size; i++)
+		n += (size_t)snprintf(buf + n, size - n, "%s%s",
+		                      i == 0 ? "" : shade_methods[i + 1] ? ", " : " or ",
+		                      shade_methods[i]->name);
+	return buf;
 }
 
 void shade_light(double az, double alt, double l[3])

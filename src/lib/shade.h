@@ -4,7 +4,9 @@
 #ifndef SHADE_H
 #define SHADE_H
 
+#include <math.h>
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "exshade.h"
 #include "smooth.h"
@@ -21,10 +23,32 @@ struct shade_params {
 	double aspect_x;
 };
 
+/* What a method measures.  A shading gives its tone c in [0, 1] itself;
+ * the analytic methods of method.md 10 give a quantity (Float32 output),
+ * whose tone is its stretch (stretch.h). */
+enum shade_measure {
+	SHADE_TONE,
+	SHADE_SVF,                /* sky-view factor, 0..1 (horizon.h) */
+	SHADE_OPENNESS,           /* positive openness, degrees */
+	SHADE_OPENNESS_NEGATIVE,  /* negative openness, degrees */
+	SHADE_SLOPE,              /* slope, degrees, as gdaldem slope */
+};
+
+/* The slope of a row as gdaldem slope computes it (shade_slope.c). */
+struct shade_slope_params {
+	bool zt;                  /* -alg ZevenbergenThorne */
+	double ewres, nsres;      /* the divisors of the window's sums */
+	double scale;             /* of sqrt(x^2 + y^2), with 8 (2 for zt) */
+	double zfactor;
+};
+
 struct shade_method {
 	const char *name;
 	const char *summary;
 	bool multiscale;          /* needs the smoothed normals n_1..n_b */
+	/* Not SHADE_TONE: an analytic method (none of the functions below;
+	 * the render computes it, render_stack.c). */
+	enum shade_measure measure;
 	/* Single-scale methods: c in [0,1] from the finest slopes. */
 	double (*pixel)(double zx, double zy, const struct shade_params *p);
 	/* Optionally the same for a row: OUT[x] = pixel(ZX[x], ZY[x]), NaN
@@ -56,10 +80,42 @@ struct shade_method {
 
 extern const struct shade_method shade_lambert, shade_cosine, shade_toon,
 	shade_exaggerated, shade_multidirectional, shade_combined, shade_igor,
-	shade_curvature;
+	shade_curvature, shade_svf, shade_openness, shade_openness_negative,
+	shade_slope;
 extern const struct shade_method *const shade_methods[];
 
 const struct shade_method *shade_find(const char *name);
+
+/* Whether M is an analytic method (method.md 10), and whether it needs the
+ * horizon search. */
+static inline bool shade_analytic(const struct shade_method *m)
+{
+	return m->measure != SHADE_TONE;
+}
+static inline bool shade_horizon(const struct shade_method *m)
+{
+	return m->measure == SHADE_SVF || m->measure == SHADE_OPENNESS ||
+	       m->measure == SHADE_OPENNESS_NEGATIVE;
+}
+
+/* The names of the methods, ", "-separated, "or" before the last, into
+ * BUF (for messages). */
+const char *shade_names(char *buf, size_t size);
+
+/* The slope in degrees of the W cells of a row, from its padded rows UP,
+ * MID, DOWN (normals.h: cell c at index c + 1; NaN = nodata), as gdaldem
+ * slope -compute_edges computes it: the window's sums in float in
+ * gdaldem's order, then in double
+ *     x = sum_x / ewres,  y = sum_y / nsres,
+ *     slope = degrees(atan(zfactor sqrt(x^2 + y^2) / (8 scale)))
+ * (Horn; Zevenbergen-Thorne: the differences of the edge neighbours and
+ * 2 scale), rounded to float.  TOP, BOTTOM, LEFT, RIGHT: the row is the
+ * raster's first or last, its first cell the raster's first column, its
+ * last the raster's last (gdaldem's corner rule); a nodata neighbour
+ * takes the centre's value; NaN at nodata. */
+void shade_slope_row(const float *up, const float *mid, const float *down,
+                     int w, bool top, bool bottom, bool left, bool right,
+                     const struct shade_slope_params *p, float *out);
 
 /* The c whose Byte encoding (output_byte) is gdaldem's Byte for its
  * hillshade value V (1 + 254 c for its hillshades, 255 s for -igor):
