@@ -214,8 +214,15 @@ static int take_sigma(const struct opt_entry *e, const char *label,
 static int take_radius(const struct opt_entry *e, const char *label,
                        const char *arg, struct options *o)
 {
-	return ground_width("--radius", arg, HORIZON_MAX_RADIUS, &o->radius,
-	                    &o->radius_unit, &o->radius_suffix);
+	if (ground_width("--radius", arg, HORIZON_MAX_RADIUS, &o->radius,
+	                 &o->radius_unit, &o->radius_suffix) < 0)
+		return -1;
+	if (o->radius_unit == 0 && o->radius < 1) {
+		error_set("--radius: %s is out of range (1 to %g pixels)", arg,
+		          HORIZON_MAX_RADIUS);
+		return -1;
+	}
+	return 0;
 }
 
 /* --stretch LO,HI. */
