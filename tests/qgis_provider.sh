@@ -10,7 +10,7 @@
 SAME="$QGIS_PYTHON $SRCDIR/qgis/tests/samepixels.py"
 
 qp list > "$WORK/list" 2>&1
-for alg in shade colour2d tint; do
+for alg in shade colour2d tint svf openness slope layered; do
 	if grep -q "exshade:$alg" "$WORK/list"; then ok "qgis_process list: exshade:$alg"
 	else bad "qgis_process list: no exshade:$alg"; sed 's/^/    /' "$WORK/list"; fi
 done
@@ -53,6 +53,24 @@ same "sample, alpha, Float32" "$S" shade "ALPHA=true OUTPUT_TYPE=Float32" "-alph
 same "sample, gooch colour map" "$S" shade "COLORMAP=gooch" "--colormap gooch"
 same "sample, explicit defaults pass nothing" "$S" shade \
 	"METHOD=exaggerated AZIMUTH=315 ALTITUDE=45 ZFACTOR=1 SCALE=0 SCALES=0 POWER=-0.5 SIGMA=1 CONTRAST=1 SMOOTH=pyramid PRINCIPAL=0 OUTPUT_TYPE=Byte BAND=1 ALG=Horn" ""
+# Sky-view factor, Openness, Slope (Float32 by default: the quantity)
+# and Layered relief (the vat preset as a choice).
+same "sample, sky-view factor" "$S" svf "" "-m svf -ot Float32"
+same "sample, sky-view factor, every option" "$S" svf \
+	"RADIUS=300m DIRECTIONS=24 NOISE=2 STRETCH=0.7,1 AERIAL=0.5 ZFACTOR=2 OUTPUT_TYPE=Byte" \
+	"-m svf --radius 300m --directions 24 --noise-removal 2 --stretch 0.7,1 --aerial 0.5 -z 2"
+same "sample, openness" "$S" openness "" "-m openness -ot Float32"
+same "sample, negative openness, Byte" "$S" openness "OPENNESS=openness-negative RADIUS=12 OUTPUT_TYPE=Byte" \
+	"-m openness-negative --radius 12"
+same "sample, slope" "$S" slope "" "-m slope -ot Float32"
+same "sample, slope, ZT, UInt16" "$S" slope "ALG=ZevenbergenThorne OUTPUT_TYPE=UInt16 STRETCH=0,30" \
+	"-m slope -alg ZevenbergenThorne -ot UInt16 --stretch 0,30"
+same "sample, layered relief (vat)" "$S" layered "PRESET=vat" "--preset vat"
+same "sample, layered relief, nothing set" "$S" layered "" ""
+same "sample, layered relief, Horn under the preset" "$S" layered "PRESET=vat ALG=Horn ALTITUDE=45" "--preset vat -alg Horn -alt 45"
+same "sample, layers over exaggerated shading, aerial" "$S" layered \
+	"BOTTOM=exaggerated LAYERS='svf:multiply:0.5 slope:soft:0.3:0:40' AERIAL=0.6 RADIUS=15" \
+	"-m exaggerated --layer svf:multiply:0.5 --layer slope:soft:0.3:0:40 --aerial 0.6 --radius 15"
 
 if [ -d "$SHARED_DATA" ]; then
 	# copies, as for the sample: QGIS wrote n43.tif.aux.xml into the
@@ -90,6 +108,10 @@ if [ -d "$SHARED_DATA" ]; then
 		"-alpha -ot Float32 --smooth exact"
 	same "Luxembourg, two lights" "$LUX" colour2d "AZIMUTH=300 AZIMUTH2=30" "--colormap2d duotone -az 300 -az2 30"
 	same "Luxembourg, tint" "$LUX" tint "TINT=$WORK/tint.txt" "--tint $WORK/tint.txt"
+	same "n43, sky-view factor" "$N43" svf "DIRECTIONS=12" "-m svf --directions 12 -ot Float32"
+	same "n43, slope, scale" "$N43" slope "SCALE=111120" "-m slope -s 111120 -ot Float32"
+	same "Luxembourg (nodata), vat" "$LUX" layered "PRESET=vat" "--preset vat"
+	same "Luxembourg, negative openness" "$LUX" openness "OPENNESS=openness-negative" "-m openness-negative -ot Float32"
 else
 	echo "# $SHARED_DATA not found: the n43 and Luxembourg cases are not run"
 fi

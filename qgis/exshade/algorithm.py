@@ -2,9 +2,10 @@
 options table, the exshade command line made from the parameters (as
 QGIS's GdalAlgorithm.getConsoleCommands does for GDAL's tools), the run.
 
-Each algorithm (shade.py, colour2d.py, tint.py) only names itself and
-lists its options: OPTION_KEYS, and OVERRIDES for a default or a required
-parameter of its own.
+Each algorithm (shade.py, colour2d.py, tint.py, svf.py, openness.py,
+slope.py, layered.py) only names itself and lists its options:
+OPTION_KEYS, OVERRIDES for a default or a required parameter of its own,
+and FIXED for arguments it always passes (its method).
 """
 
 import os
@@ -41,7 +42,10 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
     DISPLAY_NAME = ''
     SUMMARY = ''
     OPTION_KEYS = []
-    OVERRIDES = {}      # key -> {'default': ..., 'optional': bool}
+    # key -> {'default': ..., 'optional': bool, 'always': bool (passed
+    # whenever set: exshade's own default depends on other options)}
+    OVERRIDES = {}
+    FIXED = []          # arguments always passed first (-m svf)
 
     def tr(self, text):
         return QCoreApplication.translate('exshade', text)
@@ -125,7 +129,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             # GDAL provider's widget for creation options
             p.setMetadata({'widget_wrapper': {
                 'class': 'processing.algs.gdal.ui.RasterOptionsWidget.RasterOptionsWidgetWrapper'}})
-        else:  # 'string', 'extra'
+        else:  # 'string', 'layers', 'extra'
             p = QgsProcessingParameterString(o.key, label, defaultValue=default,
                                              optional=optional)
         p.setHelp(self.tr(o.help))
@@ -157,7 +161,10 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             v = self.parameterAsFile(parameters, key, context)
         else:
             v = self.parameterAsString(parameters, key, context)
-        forced = key in self.OVERRIDES and not self.OVERRIDES[key].get('optional', True)
+        over = self.OVERRIDES.get(key, {})
+        forced = key in self.OVERRIDES and not over.get('optional', True)
+        if over.get('always') and v not in (None, ''):
+            forced = True
         if not forced and opts.is_default(o, v):
             return None
         if o.kind in ('number', 'int', 'band'):
@@ -183,7 +190,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
         # a file given for a map replaces its name (--colormap2d)
         files = {o.flag for o, v in chosen if o.kind == 'file'}
         chosen = [(o, v) for o, v in chosen if o.kind == 'file' or o.flag not in files]
-        args, extra = [], []
+        args, extra = list(self.FIXED), []
         for o, v in chosen:
             if o.kind == 'bool':
                 if v:
@@ -194,6 +201,9 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
                         args += ['-co', co.strip()]
             elif o.kind == 'extra':
                 extra = shlex.split(v)
+            elif o.kind == 'layers':
+                for spec in v.split():
+                    args += [o.flag, spec]
             else:
                 args += [o.flag, v]
         fmt = output_format(output)

@@ -17,7 +17,12 @@ dialog, so its error message (and its limits) are the ones the user sees.
 # The lists of names, each in the order of the man page; the first is
 # exshade's default where there is one.
 METHODS = ('exaggerated', 'toon', 'cosine', 'lambert', 'multidirectional',
-           'combined', 'igor', 'curvature')
+           'combined', 'igor', 'curvature', 'svf', 'openness',
+           'openness-negative', 'slope')
+# The shadings (the lit methods) and the two openness methods: parts of it.
+SHADINGS = METHODS[:8]
+OPENNESS = ('openness', 'openness-negative')
+PRESETS = ('vat',)
 SMOOTHINGS = ('pyramid', 'exact')
 GRADIENTS = ('Horn', 'ZevenbergenThorne')
 OUTPUT_TYPES = ('Byte', 'UInt16', 'Float32')
@@ -36,10 +41,12 @@ class Option:
     that depends on the raster or on other options (then the parameter is
     "not set" unless the user sets it).
     auto: a value that means "exshade's default" (0 for b, s, R).
+    subset: the choices are some of the names --help lists, in its order.
     """
 
     def __init__(self, key, flag, kind, label, help, default=None,
-                 choices=(), auto=None, advanced=False, file_filter=''):
+                 choices=(), auto=None, advanced=False, file_filter='',
+                 subset=False):
         self.key = key
         self.flag = flag
         self.kind = kind
@@ -50,6 +57,7 @@ class Option:
         self.auto = auto
         self.advanced = advanced
         self.file_filter = file_filter
+        self.subset = subset
 
 
 OPTIONS = [
@@ -57,7 +65,48 @@ OPTIONS = [
            'exaggerated (the default: soft-toon shading at many scales), '
            'toon, cosine, lambert, multidirectional, combined, igor or '
            'curvature. See Methods in exshade(1).',
-           default='exaggerated', choices=METHODS),
+           default='exaggerated', choices=SHADINGS, subset=True),
+    Option('BOTTOM', '-m', 'enum', 'Bottom method (under the layers)',
+           'The method whose tone the layers go over: any of exshade\'s '
+           '(not set: the preset\'s, lambert for vat, else exaggerated). See '
+           'Layers in exshade(1).', choices=METHODS),
+    Option('OPENNESS', '-m', 'enum', 'Openness',
+           'openness (positive: ridges bright) or openness-negative (the '
+           'openness of the terrain upside down: hollows dark). See '
+           'Sky-view factor and openness in exshade(1).',
+           choices=OPENNESS, subset=True),
+    Option('RADIUS', '--radius', 'string',
+           'Search radius R (pixels, or a ground distance: 300m, 1.5km)',
+           'How far the horizon search looks: a bare number of pixels of the '
+           'finer direction of the raster\'s centre row, 1..10000, or a '
+           'ground distance with its unit (300m, 1.5km, 1000ft) (default '
+           '10). The search is round on the ground whatever the pixels.',
+           default='10'),
+    Option('DIRECTIONS', '--directions', 'int', 'Number of search directions',
+           'Directions of the horizon search, 1..360 (default 16), counter-'
+           'clockwise from north as RVT counts them.', default=16),
+    Option('NOISE', '--noise-removal', 'int', 'Noise removal level (0..3)',
+           'Ignore the nearest 0, 10, 20 or 40 % of the radius: level 0 (the '
+           'default), 1, 2 or 3, as RVT\'s.', default=0, advanced=True),
+    Option('STRETCH', '--stretch', 'string', 'Stretch LO,HI of the tone',
+           'The values of the quantity that map to black and white in Byte '
+           'and UInt16 output, as LO,HI (not set: RVT\'s, svf 0.6375,1, '
+           'openness 60,95, negative openness and slope inverted).',
+           advanced=True),
+    Option('PRESET', '--preset', 'enum', 'Preset',
+           'vat: RVT\'s VAT for general terrain (hillshade at 315/35 with '
+           'slope, openness and sky-view factor blended over it, Byte in '
+           'RVT\'s encoding). Not set: only the layers below.',
+           choices=PRESETS),
+    Option('LAYERS', '--layer', 'layers', 'Layers (METHOD:MODE:OPACITY[:LO:HI] ...)',
+           'Layers over the bottom method\'s tone, bottom to top, separated '
+           'by spaces: METHOD:MODE:OPACITY or METHOD:MODE:OPACITY:LO:HI, MODE '
+           'normal, multiply, screen, overlay, soft or luminosity (for '
+           'example svf:multiply:0.5). After the preset\'s.'),
+    Option('AERIAL', '--aerial', 'number', 'Aerial perspective S (0: off)',
+           'Aerial perspective, 0..1 (default 0, off): contrast fades toward '
+           'lower ground, the lowest keeping 1 - S of it. See Aerial '
+           'perspective in exshade(1).', default=0),
     Option('BAND', '-b', 'band', 'Band number',
            'Input band, from 1 to the number of bands (default 1). Its data '
            'type must be real: complex bands are refused.', default=1),
@@ -172,6 +221,10 @@ OPTIONS = [
 ]
 
 BY_KEY = {o.key: o for o in OPTIONS}
+
+# The analytic methods' options (Sky-view factor, Openness, Slope).
+GEOMETRY = ['BAND', 'ZFACTOR', 'SCALE']
+SEARCH = ['RADIUS', 'DIRECTIONS', 'NOISE']
 
 # The options of every algorithm, after its own ones.
 SHADING = ['METHOD', 'BAND', 'AZIMUTH', 'ALTITUDE', 'ZFACTOR', 'ALG', 'SCALE',

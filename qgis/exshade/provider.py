@@ -8,7 +8,11 @@ from qgis.core import QgsProcessingProvider
 
 from .colour2d import ColourShadeAlgorithm
 from .executable import SETTING
+from .layered import LayeredAlgorithm
+from .openness import OpennessAlgorithm
 from .shade import ShadeAlgorithm
+from .slope import SlopeAlgorithm
+from .svf import SkyViewAlgorithm
 from .tint import TintAlgorithm
 
 HERE = os.path.dirname(__file__)
@@ -53,7 +57,9 @@ class ExshadeProvider(QgsProcessingProvider):
             pass
 
     def loadAlgorithms(self):  # noqa: N802
-        for alg in (ShadeAlgorithm(), ColourShadeAlgorithm(), TintAlgorithm()):
+        for alg in (ShadeAlgorithm(), ColourShadeAlgorithm(), TintAlgorithm(),
+                    SkyViewAlgorithm(), OpennessAlgorithm(), SlopeAlgorithm(),
+                    LayeredAlgorithm()):
             self.addAlgorithm(alg)
 
     def supportedOutputRasterLayerExtensions(self):  # noqa: N802

@@ -43,7 +43,7 @@ def names_in(desc):
     if ':' in desc:
         desc = desc.rsplit(':', 1)[1]
     items = re.split(r',\s*|\s+or\s+', desc)
-    return [i.strip() for i in items if re.fullmatch(r'\s*[A-Za-z][A-Za-z0-9]*\s*', i)]
+    return [i.strip() for i in items if re.fullmatch(r'\s*[A-Za-z][A-Za-z0-9-]*\s*', i)]
 
 
 for o in opts.OPTIONS:
@@ -56,8 +56,13 @@ for o in opts.OPTIONS:
     report(o.flag in man, '{} {} is in the man page'.format(o.key, o.flag))
     if o.choices:
         got = names_in(desc)
-        report(list(o.choices) == got,
-               '{} {}: names {} = --help\'s {}'.format(o.key, o.flag, list(o.choices), got))
+        if o.subset:        # some of them, in --help's order
+            report([c for c in got if c in o.choices] == list(o.choices),
+                   '{} {}: names {} are --help\'s {}, in order'.format(
+                       o.key, o.flag, list(o.choices), got))
+        else:
+            report(list(o.choices) == got,
+                   '{} {}: names {} = --help\'s {}'.format(o.key, o.flag, list(o.choices), got))
     m = re.search(r'\(default:? ([^;),]+)', desc)
     stated = m.group(1).strip() if m else None
     if o.default not in (None, False) and o.auto is None:

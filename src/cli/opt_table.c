@@ -526,14 +526,15 @@ const struct opt_entry opt_table[] = {
 	  "the values of -m's quantity that map to black and white (default "
 	  "RVT's: svf 0.6375,1; openness 60,95; slope 0,50)", { "stretch" }, 0,
 	  .take = take_stretch, .has = OPT_HAS(has_stretch) },
-	{ NULL, "--layer", "METHOD:MODE:OPACITY[:LO:HI]",
-	  "blend METHOD's tone over the render by MODE (normal, multiply, "
-	  "screen, overlay, soft, luminosity) at OPACITY 0..1; repeatable, "
-	  "bottom to top", { "layer" }, 0,
+	{ NULL, "--layer", "SPEC",
+	  "METHOD:MODE:OPACITY[:LO:HI]: METHOD's tone (stretched LO..HI) "
+	  "blended over the render by MODE (normal, multiply, screen, overlay, "
+	  "soft, luminosity) at OPACITY 0..1; repeatable, bottom to top",
+	  { "layer" }, 0,
 	  .take = take_layer },
 	{ NULL, "--preset", "NAME",
-	  "vat: RVT's VAT for general terrain (hillshade, slope, openness, "
-	  "svf in layers)", { "preset" }, 0,
+	  "a stack of layers by name: vat (RVT's VAT for general terrain: "
+	  "hillshade, slope, openness, svf)", { "preset" }, 0,
 	  .take = take_preset },
 	{ NULL, "--aerial", "S",
 	  "aerial perspective: contrast fades toward lower ground, 0..1 "
