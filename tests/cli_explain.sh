@@ -44,4 +44,12 @@ done
 grep -q '^exshade: warning: --mem-limit 16 MiB is too small for tiles with a halo' "$WORK/err" &&
 	ok "a --mem-limit no tiling fits: a warning with the memory used" ||
 	bad "no warning for a --mem-limit too small: $(cat "$WORK/err")"
+# the stack: the search, the layers, the halo, the preset
+"$EXSHADE" --explain --preset vat --radius 300m --aerial 0.4 "$DEM" > "$WORK/plan5"
+grep -q '^search  *R = 30 px of 10 m (300 m), 16 directions' "$WORK/plan5" && ok "explain: the search in pixels and metres" || bad "explain: search"
+grep -q '^   3  svf  *multiply  *opacity 0.25  *tone 0.7..1' "$WORK/plan5" && ok "explain: the preset's layers" || bad "explain: layers"
+grep -q '^tiles .*halo 30 px' "$WORK/plan5" && grep -q 'horizon search reaches 30 px' "$WORK/plan5" && ok "explain: the halo is the search's reach" || bad "explain: halo"
+grep -q '^aerial  *S = 0.4' "$WORK/plan5" && ok "explain: aerial perspective" || bad "explain: aerial"
+"$EXSHADE" --explain -m exaggerated -n 4 --layer svf:multiply:0.5 --radius 50 "$DEM" > "$WORK/plan6"
+grep -q 'halo is the wider' "$WORK/plan6" && grep -q '^tiles .*halo 50 px' "$WORK/plan6" && ok "explain: exaggerated (-n 4) under a 50 px search: halo 50" || bad "explain: multiscale halo with a search"
 finish

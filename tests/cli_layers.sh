@@ -92,6 +92,32 @@ d = np.abs(got - (ex * svf).astype(np.float32)).max()
 print("max difference", d)
 sys.exit(0 if d <= 1e-6 else 1)
 EOF
+	# aerial perspective over exaggerated shading: c_flat is what the
+	# method gives level ground (a flat DEM rendered alike)
+	"$PYTHON" -c "
+from osgeo import gdal
+s = gdal.Open('$F')
+d = gdal.GetDriverByName('GTiff').CreateCopy('$WORK/flat.tif', s)
+d.GetRasterBand(1).Fill(123.0)
+d = None
+" &&
+	"$EXSHADE" -q -ot Float32 -m exaggerated -n 5 -alt 30 "$WORK/flat.tif" "$WORK/cf.tif" &&
+	"$EXSHADE" -q -ot Float32 -m exaggerated -n 5 -alt 30 "$F" "$WORK/e0.tif" &&
+	"$EXSHADE" -q -ot Float32 -m exaggerated -n 5 -alt 30 --aerial 0.7 "$F" "$WORK/e1.tif" &&
+	check "aerial over exaggerated shading: c_flat + (c - c_flat) (0.3 + 0.7 u)" "$PYTHON" - "$WORK/cf.tif" "$WORK/e0.tif" "$WORK/e1.tif" "$F" <<'EOF'
+import sys
+import numpy as np
+from osgeo import gdal
+cf = float(gdal.Open(sys.argv[1]).ReadAsArray()[5, 5])
+c = gdal.Open(sys.argv[2]).ReadAsArray().astype(float)
+got = gdal.Open(sys.argv[3]).ReadAsArray().astype(float)
+z = gdal.Open(sys.argv[4]).ReadAsArray().astype(float)
+u = (z - z.min()) / (z.max() - z.min())
+want = cf + (c - cf) * (0.3 + 0.7 * u)
+d = np.abs(got - want).max()
+print("c_flat", cf, "max difference", d)
+sys.exit(0 if d <= 1e-6 else 1)
+EOF
 else
 	echo "note: no python3 with numpy and GDAL: the multiscale product case skipped"
 fi

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "explain.h"
+#include "horizon.h"
 #include "plan.h"
 
 static void spacing_range(const struct spacing *sp, const double *v,
@@ -112,6 +113,62 @@ static const char *heights_how(const struct spacing *sp, const char *unit,
 	return buf;
 }
 
+static void explain_stretch(const struct stretch *s)
+{
+	printf("tone %.6g..%.6g%s", s->lo, s->hi, s->invert ? " inverted" : "");
+}
+
+/* The analytic methods and the layers (method.md 10-12). */
+static void explain_stack(const struct options *o, const struct render_job *job)
+{
+	if (!render_stacked(job))
+		return;
+	const double *l = job->shade.l;
+	if (shade_analytic(job->method)) {
+		printf("values     %s; ", job->quantity
+		       ? "Float32: the quantity itself" : "the");
+		explain_stretch(&job->stretch);
+		printf("\n");
+	}
+	bool search = shade_horizon(job->method), lit = false;
+	for (int k = 0; k < job->nlayers; k++) {
+		search = search || shade_horizon(job->layer[k].method);
+		lit = lit || !shade_analytic(job->layer[k].method);
+	}
+	if (search) {
+		const struct horizon_params *h = &job->horizon;
+		int steps = (int)floor(3 * (h->radius - horizon_rmin(h)) + 1e-9) + 1;
+		printf("search     R = %.6g px of %.6g m (%.6g m), %d directions "
+		       "counter-clockwise from north, noise removal %d: steps %g .. "
+		       "%.6g px, %d per direction\n", h->radius, job->ref,
+		       h->radius * job->ref, h->directions, h->noise,
+		       horizon_rmin(h), h->radius, steps);
+	}
+	if (job->nlayers > 0) {
+		printf("layers     over the bottom %s, bottom to top:\n",
+		       job->method->name);
+		for (int k = 0; k < job->nlayers; k++) {
+			const struct render_layer *ly = &job->layer[k];
+			printf("  %2d  %-17s %-10s opacity %-5g ", k + 1, ly->method->name,
+			       blend_mode_name(ly->mode), ly->opacity);
+			explain_stretch(&ly->stretch);
+			printf("\n");
+		}
+		if (lit)
+			printf("           shading layers lit at azimuth %g, altitude %g: "
+			       "l = (%.6f, %.6f, %.6f)\n", o->azimuth, o->altitude, l[0],
+			       l[1], l[2]);
+	}
+	if (job->aerial > 0)
+		printf("aerial     S = %g: contrast times (1 - S) + S u, u = (z - zmin) "
+		       "/ (zmax - zmin) over the whole raster's heights (read once "
+		       "before the render)\n", job->aerial);
+	if (o->preset)
+		printf("preset     %s: RVT's VAT for general terrain%s\n", o->preset,
+		       o->type == GDT_Byte && !output_is_exr(o->format)
+		           ? "; Byte in RVT's encoding, max(1, trunc(255.9999 c))" : "");
+}
+
 void explain_print(const struct options *o, const struct dem *d,
                    const struct spacing *sp, const struct render_job *job,
                    bool scales_from_size, const struct compose *k,
@@ -133,7 +190,9 @@ void explain_print(const struct options *o, const struct dem *d,
 	printf("           times z factor %g\n", o->zfactor);
 	const double *l = job->shade.l;
 	printf("method     %s: %s\n", job->method->name, job->method->summary);
-	if (job->method->curved)
+	if (shade_analytic(job->method))
+		; /* not lit: explain_stack() says what it measures */
+	else if (job->method->curved)
 		printf("gain       a = %g (the light is not used)\n", job->shade.a);
 	else
 		printf("light      azimuth %g, altitude %g: l = (%.6f, %.6f, %.6f)\n",
@@ -180,11 +239,18 @@ void explain_print(const struct options *o, const struct dem *d,
 	} else if (job->method == &shade_toon) {
 		printf("gain       a = %g\n", job->shade.a);
 	}
+	explain_stack(o, job);
 	/* The passes over each tile, in order. */
 	int lights = job->lights == 2 ? 2 : 1;
-	printf("passes     slopes (%s)%s once\n",
-	       job->zt ? "Zevenbergen-Thorne" : "Horn",
-	       job->method->curved ? " and second differences" : "");
+	bool slopes = !shade_horizon(job->method);
+	for (int k = 0; k < job->nlayers; k++)
+		slopes = slopes || !shade_horizon(job->layer[k].method);
+	if (slopes)
+		printf("passes     slopes (%s)%s once\n",
+		       job->zt ? "Zevenbergen-Thorne" : "Horn",
+		       job->method->curved ? " and second differences" : "");
+	else
+		printf("passes     no slopes\n");
 	if (job->method->multiscale) {
 		int scales = 0, terms = 0;
 		for (int i = 1; i <= job->shade.b; i++) {
@@ -197,9 +263,27 @@ void explain_print(const struct options *o, const struct dem *d,
 			printf("           shading light %d: %d detail terms and the "
 			       "base coat%s\n", i, terms,
 			       job->layers ? ", each kept as a layer" : "");
-	} else {
+	} else if (!shade_analytic(job->method)) {
 		for (int i = 1; i <= lights; i++)
 			printf("           shading light %d: %s\n", i, job->method->name);
+	}
+	if (render_stacked(job)) {
+		bool q[3] = { false, false, false };
+		for (int k = 0; k <= job->nlayers; k++) {
+			const struct shade_method *m = k ? job->layer[k - 1].method
+			                                 : job->method;
+			if (shade_horizon(m))
+				q[m->measure - SHADE_SVF] = true;
+		}
+		if (q[0] || q[1] || q[2])
+			printf("           horizon search, once for%s%s%s, on the heights "
+			       "mirrored at the raster's edges\n", q[0] ? " svf" : "",
+			       q[1] ? " openness" : "", q[2] ? " openness-negative" : "");
+		printf("           the stack, row by row: %s%d layer%s%s\n",
+		       shade_analytic(job->method) || !job->method->multiscale
+		           ? "the bottom, " : "", job->nlayers,
+		       job->nlayers == 1 ? "" : "s",
+		       job->aerial > 0 ? ", aerial perspective" : "");
 	}
 	if (job->principal > 0 && job->method->multiscale)
 		printf("           principal directions: curvature of each n_{i+1}, "
@@ -237,6 +321,11 @@ void explain_print(const struct options *o, const struct dem *d,
 		       job->wy0, ww, wh);
 	printf("tiles      %d x %d of %d x %d, halo %d px, regions %d x %d\n",
 	       t.nx, t.ny, t.tw, t.th, t.halo, t.rw, t.rh);
+	int hh = render_horizon_halo(job);
+	if (hh > 0)
+		printf("  halo     the horizon search reaches %d px%s\n", hh,
+		       job->method->multiscale ? "; the halo is the wider of it and "
+		                                 "the smoothing's" : "");
 	printf("memory     about %.1f MiB for tiles and %.1f MiB of GDAL block "
 	       "cache (--mem-limit %.0f MiB)\n", t.peak / (1024.0 * 1024.0),
 	       opt_render_cache(o->mem_limit) / (1024.0 * 1024.0),
