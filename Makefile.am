@@ -90,9 +90,11 @@ bench: all $(check_PROGRAMS)
 	$(srcdir)/tests/bench/effects
 	$(srcdir)/tests/bench/tune
 	$(srcdir)/tests/bench/ground
+	$(srcdir)/tests/bench/rvt
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
 	tests/bench/tune tests/bench/targets tests/bench/machine.sh tests/bench/ground tests/bench/bitexact \
+	tests/bench/rvt \
 	doc/pictures.sh doc/tables.sh doc/tint-jacksboro.txt
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about

@@ -770,6 +770,73 @@ static void case_pixel_rows(void)
 	         "levels, flat, inf, NaN)", checked);
 }
 
+
+/* gdaldem slope's arithmetic for one inner cell, written out: the sums in
+ * float in its order, then double, glibc's atan. */
+static float gdaldem_slope(const float w[9], bool zt, double ew, double ns)
+{
+	double x, y, k;
+	if (zt) {
+		x = (w[3] - w[5]) / ew;
+		y = (w[7] - w[1]) / ns;
+		k = 2;
+	} else {
+		x = ((w[0] + w[3] + w[3] + w[6]) - (w[2] + w[5] + w[5] + w[8])) / ew;
+		y = ((w[6] + w[7] + w[7] + w[8]) - (w[0] + w[1] + w[1] + w[2])) / ns;
+		k = 8;
+	}
+	return (float)(atan(sqrt(x * x + y * y) / k) * (180.0 / M_PI));
+}
+
+static void case_slope(void)
+{
+	CASE_BEGIN();
+	unsigned s = 5;
+	double worst = 0;
+	for (int i = 0; i < 1000000; i++) {
+		s = s * 1103515245u + 12345u;
+		double u = (s >> 8) / 16777216.0;
+		double x = i % 2 ? 4 * u : pow(10, -30 + 330 * u);
+		double r = fabs(shade_slope_atan(x) - atan(x)) / atan(x);
+		worst = r > worst ? r : worst;
+	}
+	CHECK(worst <= 2.3e-16, "atan within %.3g of glibc's", worst);
+	CHECK(shade_slope_atan(0) == 0 && shade_slope_atan(INFINITY) == atan(INFINITY),
+	      "atan(0), atan(inf)");
+	CASE_END("slope: the fast arctangent within 2.3e-16 of glibc's (measured %.3g)",
+	         worst);
+	/* Rows of random heights with nodata, every cell against gdaldem's
+	 * arithmetic, float for float (the fast path and its fix-ups). */
+	CASE_BEGIN();
+	enum { W = 700 };
+	static float rows[3][W + 2];
+	float out[W];
+	int bad = 0, cells = 0;
+	for (int t = 0; t < 200; t++) {
+		for (int r = 0; r < 3; r++)
+			for (int c = 0; c < W + 2; c++) {
+				s = s * 1103515245u + 12345u;
+				float v = (float)((s >> 8) % 100000) / (t % 2 ? 7.0f : 1.0f);
+				rows[r][c] = (s & 31) == 0 ? NAN : v;
+			}
+		struct shade_slope_params p = { t % 3 == 0, 30 + t, 17.5 + t, 1, 1 };
+		shade_slope_row(rows[0], rows[1], rows[2], W, false, false, false,
+		                false, &p, out);
+		for (int c = 0; c < W; c++, cells++) {
+			float e = rows[1][c + 1], w[9];
+			for (int k = 0; k < 9; k++) {
+				float v = rows[k / 3][c + k % 3];
+				w[k] = isnan(v) ? e : v;
+			}
+			float want = isnan(e) ? NAN : gdaldem_slope(w, p.zt, p.ewres, p.nsres);
+			bad += !(out[c] == want || (isnan(out[c]) && isnan(want)));
+		}
+	}
+	CHECK(bad == 0, "%d of %d cells differ", bad, cells);
+	CASE_END("slope rows: gdaldem slope's floats on every cell (Horn and ZT, "
+	         "nodata neighbours and centres)");
+}
+
 int main(void)
 {
 	case_light();
@@ -785,5 +852,6 @@ int main(void)
 	case_blur_bits();
 	case_pixel_rows();
 	case_blur_rows();
+	case_slope();
 	return unit_exit();
 }

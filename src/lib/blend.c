@@ -65,10 +65,32 @@ float blend_over(enum blend_mode m, float a, float b, float o)
 	return blend_grey(m, a, b) * o + b * (1 - o);
 }
 
-void blend_row(enum blend_mode m, const float *a, float *b, int n, float o)
+/* blend_over() of N cells with the mode known: a loop per mode, which
+ * vectorises (the same floats as blend_over()). */
+#define BLEND_LOOP(M)                                                   \
+	for (int i = 0; i < n; i++)                                        \
+		b[i] = blend_grey(M, a[i], b[i]) * o + b[i] * (1 - o)
+
+void blend_row(enum blend_mode m, const float *restrict a, float *restrict b,
+               int n, float o)
 {
-	for (int i = 0; i < n; i++)
-		b[i] = blend_over(m, a[i], b[i], o);
+	switch (m) {
+	case BLEND_MULTIPLY:
+		BLEND_LOOP(BLEND_MULTIPLY);
+		break;
+	case BLEND_SCREEN:
+		BLEND_LOOP(BLEND_SCREEN);
+		break;
+	case BLEND_OVERLAY:
+		BLEND_LOOP(BLEND_OVERLAY);
+		break;
+	case BLEND_SOFT:
+		BLEND_LOOP(BLEND_SOFT);
+		break;
+	default:
+		BLEND_LOOP(BLEND_NORMAL);
+		break;
+	}
 }
 
 static float lum(const float c[3])

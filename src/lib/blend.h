@@ -36,7 +36,8 @@ float blend_grey(enum blend_mode m, float a, float b);
 float blend_over(enum blend_mode m, float a, float b, float o);
 
 /* The same for N cells: B[i] = blend_over(M, A[i], B[i], O). */
-void blend_row(enum blend_mode m, const float *a, float *b, int n, float o);
+void blend_row(enum blend_mode m, const float *restrict a, float *restrict b,
+               int n, float o);
 
 /* A colour layer A over colour B (RGB, 0..1) into OUT (may be B): every
  * mode but luminosity per component; luminosity W3C's (Lum = 0.3 R +

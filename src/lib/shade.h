@@ -113,6 +113,11 @@ const char *shade_names(char *buf, size_t size);
  * raster's first or last, its first cell the raster's first column, its
  * last the raster's last (gdaldem's corner rule); a nodata neighbour
  * takes the centre's value; NaN at nodata. */
+/* The arctangent shade_slope_row() computes with, for x >= 0: within
+ * 2.2e-16 (relative) of glibc's atan; shade_slope_row() calls atan()
+ * itself where that could change the float. */
+double shade_slope_atan(double x);
+
 void shade_slope_row(const float *up, const float *mid, const float *down,
                      int w, bool top, bool bottom, bool left, bool right,
                      const struct shade_slope_params *p, float *out);

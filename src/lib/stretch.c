@@ -39,22 +39,35 @@ int stretch_set_range(struct stretch *s, double lo, double hi)
 
 float stretch_tone(const struct stretch *s, float v)
 {
-	if (isnan(v))
-		return v;
 	/* numpy's float32 arithmetic with the range as float32 scalars: v
-	 * cut to the range, v - lo, divided by (hi - lo) rounded once. */
-	float lo = (float)s->lo, hi = (float)s->hi;
+	 * cut to the range, v - lo, divided by (hi - lo) rounded once.
+	 * Every comparison with NaN is false, so NaN goes through. */
+	float lo = (float)s->lo, hi = (float)s->hi, d = (float)(s->hi - s->lo);
 	float a = lo < hi ? lo : hi, b = lo < hi ? hi : lo;
 	v = v > b ? b : v < a ? a : v;
-	float c = (v - lo) / (float)(s->hi - s->lo);
+	float c = (v - lo) / d;
 	c = c > 1.0f ? 1.0f : c < 0.0f ? 0.0f : c;
 	return s->invert ? 1.0f - c : c;
 }
 
-void stretch_row(const struct stretch *s, float *v, int n)
+/* stretch_tone()'s clamp and division of V, branch-free (it vectorises). */
+static inline float stretch_cut(float v, float a, float b, float lo, float d)
 {
-	for (int i = 0; i < n; i++)
-		v[i] = stretch_tone(s, v[i]);
+	v = v > b ? b : v < a ? a : v;
+	float c = (v - lo) / d;
+	return c > 1.0f ? 1.0f : c < 0.0f ? 0.0f : c;
+}
+
+void stretch_row(const struct stretch *s, float *restrict v, int n)
+{
+	float lo = (float)s->lo, hi = (float)s->hi, d = (float)(s->hi - s->lo);
+	float a = lo < hi ? lo : hi, b = lo < hi ? hi : lo;
+	if (s->invert)
+		for (int i = 0; i < n; i++)
+			v[i] = 1.0f - stretch_cut(v[i], a, b, lo, d);
+	else
+		for (int i = 0; i < n; i++)
+			v[i] = stretch_cut(v[i], a, b, lo, d);
 }
 
 unsigned char stretch_byte_rvt(float c)
