@@ -77,3 +77,19 @@ if [ -n "${EXSHADE_BEFORE:-}" ] && [ "$dem" != "$top/samples/radial-hill.tif" ];
 	convert "$tmp/before-g.png" "$tmp/after-g.png" +append "$top/doc/round-on-the-ground.png"
 	echo "wrote doc/round-on-the-ground.png from $dem at 70 N"
 fi
+
+# Sky-view factor and layers: the same DEM as exaggerated shading, as
+# the sky-view factor, as RVT's VAT (--preset vat), and as exaggerated
+# shading under an svf multiply layer with aerial perspective (the
+# README's commands), in a 2 x 2 grid.
+"$top/exshade" -q "$dem" "$tmp/ex.tif"
+"$top/exshade" -q -m svf "$dem" "$tmp/svf.tif"
+"$top/exshade" -q --preset vat "$dem" "$tmp/vat.tif"
+"$top/exshade" -q --layer svf:multiply:0.5 --aerial 0.5 "$dem" "$tmp/exsvf.tif"
+for f in ex svf vat exsvf; do
+	gdal_translate -q -of PNG "$tmp/$f.tif" "$tmp/$f.png"
+done
+convert "$tmp/ex.png" "$tmp/svf.png" +append "$tmp/row1.png"
+convert "$tmp/vat.png" "$tmp/exsvf.png" +append "$tmp/row2.png"
+convert "$tmp/row1.png" "$tmp/row2.png" -append "$top/doc/svf-layers.png"
+echo "wrote doc/svf-layers.png from $dem"
