@@ -519,9 +519,41 @@ static void case_nodata(void)
 	CASE_END("nodata: skipped, NaN in the output, never on a valid cell");
 }
 
+
+/* horizon_reach() against the offsets' own reach, over radii (whole and
+ * not), directions, noise levels and pixel shapes. */
+static void case_reach(void)
+{
+	CASE_BEGIN();
+	int cases = 0, bad = 0;
+	static const double shapes[][2] = { { 30, 30 }, { 30, 92.7 }, { 92.7, 30 },
+	                                    { 15.2, 15.2 * 1.7 }, { 5, 40 } };
+	for (int si = 0; si < 5; si++)
+		for (double r = 1; r <= 23; r += 1.7)
+			for (int n = 1; n <= 40; n += 3)
+				for (int noise = 0; noise <= 3; noise++) {
+					struct horizon_params p = { r, n, noise };
+					struct horizon_offsets o;
+					double dx = shapes[si][0], dy = shapes[si][1];
+					double ref = dx < dy ? dx : dy;
+					int rx, ry;
+					if (horizon_offsets_make(&p, ref, dx, dy, &o) < 0 ||
+					    horizon_reach(&p, ref, dx, dy, &rx, &ry) < 0) {
+						bad++;
+						continue;
+					}
+					cases++;
+					bad += rx != o.reach_x || ry != o.reach_y;
+					horizon_offsets_free(&o);
+				}
+	CHECK(bad == 0, "%d of %d differ", bad, cases);
+	CASE_END("horizon_reach = the offsets' reach (%d parameter sets)", cases);
+}
+
 int main(void)
 {
 	case_offsets();
+	case_reach();
 	case_reflect();
 	case_elementary();
 	case_square();
