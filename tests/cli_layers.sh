@@ -182,5 +182,6 @@ expect_error "--layer: opacity" 2 'opacity' -- --layer svf:multiply:1.5 "$F" "$W
 expect_error "--layer: form" 2 'METHOD:MODE:OPACITY' -- --layer svf:multiply "$F" "$WORK/e.tif"
 expect_error "--preset: name" 2 'preset' -- --preset rrim "$F" "$WORK/e.tif"
 expect_error "--aerial: range" 2 'aerial' -- --aerial 2 "$F" "$WORK/e.tif"
+expect_error "--tune has no layers" 2 'tune: --preset' -- --tune --preset vat "$F" "$WORK/e.html"
 expect_error "--colormap2d and --layer" 2 'colormap2d' -- --colormap2d duotone --layer svf:multiply:1 "$F" "$WORK/e.tif"
 finish

@@ -78,7 +78,9 @@ int tune_check(const struct options *o)
 		          "--colormap2d %s", o->colormap2d);
 		return -1;
 	}
-	const char *no = o->tint ? "--tint" : o->alpha ? "-alpha"
+	const char *no = o->preset ? "--preset" : o->nlayers > 0 ? "--layer"
+	               : o->aerial > 0 ? "--aerial" : o->tint ? "--tint"
+	               : o->alpha ? "-alpha"
 	               : o->layers ? "--layers" : o->has_focus ? "--focus"
 	               : o->principal > 0 ? "--principal"
 	               : o->has_outsize ? "-outsize" : o->has_tr ? "-tr"
