@@ -35,7 +35,8 @@ static inline struct planes render_planes_of(const struct render_job *job)
 }
 
 /* The shading parameters of light L. */
-static inline const struct shade_params *render_light(const struct render_job *job, int l)
+static inline const struct shade_params *
+render_light(const struct render_job *job, int l)
 {
 	return l == 0 ? &job->shade : &job->shade2;
 }
