@@ -69,7 +69,9 @@ include qgis/Makefile.inc
 include debian/Makefile.inc
 
 # Benchmarks: speed and memory as ratios to gdaldem, never in make check.
+# Each writes its table into doc/benchmarks.md (tests/bench/markdown.sh).
 bench: all $(check_PROGRAMS)
+	$(srcdir)/tests/bench/targets
 	$(srcdir)/tests/bench/accuracy
 	$(srcdir)/tests/bench/scale
 	$(srcdir)/tests/bench/effects
@@ -78,7 +80,8 @@ bench: all $(check_PROGRAMS)
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
 	tests/bench/tune tests/bench/targets tests/bench/machine.sh tests/bench/ground tests/bench/bitexact \
-	doc/pictures.sh doc/tables.sh doc/tint-jacksboro.txt
+	tests/bench/markdown.sh doc/benchmarks.md \
+	doc/pictures.sh doc/tint-jacksboro.txt
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about
 # 20 times the plain run).  Build without --enable-asan first: the two
