@@ -58,7 +58,7 @@ if command -v chromium > /dev/null && [ -f "$top/Makefile" ]; then
 		echo "wrote doc/tune.png"
 fi
 
-# Round on the ground (issue 13): the DEM's heights in degrees at 70 N,
+# Round on the ground: the DEM's heights in degrees at 70 N,
 # resampled to 3x its rows' spacing there so that its ground is what it
 # was (a pixel about 74 m wide and 220 m tall); rendered before (smoothing
 # in pixels: EXSHADE_BEFORE, an exshade built before round smoothing) and

@@ -202,8 +202,8 @@ run "--sigma larger than the raster" --sigma 200 -n 4 "$WORK/bumps.tif"
 run "-z 1e6" -z 1e6 "$WORK/bumps.tif"
 run "-alt 0" -alt 0 "$WORK/bumps.tif"
 
-# --- the fast smoothings agree with exact on these cases (bounds of the
-# fast-smoothing issue: 99.9 % within 1 level, none beyond 3).  Where one
+# --- the fast smoothings agree with exact on these cases (the bounds the
+# man page states: 99.9 % within 1 level, none beyond 3).  Where one
 # cell's slope outweighs its neighbourhood's by 10^3 or more (the spike,
 # the float limits, undeclared sentinels) the smoothed normals around it
 # depend on the kernels' tails, where any approximation differs from the

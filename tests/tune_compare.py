@@ -16,8 +16,8 @@
 # The pages are opened one after the other in frames of one harness page
 # in one browser (--allow-file-access-from-files lets it read them), as
 # starting a browser per page would take most of the time; --direct
-# opens each page by itself with --dump-dom instead, as the issue's
-# interface says.  CHROMIUM names the browser (default chromium).
+# opens each page by itself with --dump-dom instead, as a user's browser
+# would open it.  CHROMIUM names the browser (default chromium).
 import base64
 import json
 import os
