@@ -1,5 +1,5 @@
 AC_PREREQ([2.69])
-AC_INIT([exshade], [0.1.0], [], [exshade])
+AC_INIT([exshade], [0.2.0], [], [exshade])
 AC_CONFIG_SRCDIR([src/main.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
