@@ -364,6 +364,8 @@ static int make_stack(const struct options *o, struct dem *d,
 	job->quantity = shade_analytic(job->method) && float_out &&
 	                o->nlayers == 0 && o->aerial == 0 && !o->colormap &&
 	                !o->colormap2d && !o->tint;
+	if ((job->reach = render_horizon_halo(job)) < 0)
+		return -1;
 	job->aerial = o->aerial;
 	if (o->aerial > 0 && !o->explain &&
 	    dem_range(d, &job->zmin, &job->zmax) < 0)

@@ -40,6 +40,9 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 			j.holes = isnan(j.z[i]);
 	}
 	render_window(&j, &wx, &wy, &ww, &wh);
+	/* the search's reach, once (every region's plan and pass use it) */
+	if ((j.reach = render_horizon_halo(&j)) < 0)
+		return -1;
 	render_plan(&j, &t);
 	/* Cores go to a float band of whole rows, or one tile at a time to
 	 * the block sink. */
@@ -54,8 +57,6 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	bool share = j.method->multiscale && !stacked, ahead = t.nx * t.ny > 1;
 	/* Each tile is flushed while the next renders (tile_write). */
 	struct tile_write pending = { 0 };
-	if (stacked && render_horizon_halo(&j) < 0)
-		goto cleanup;
 	if (!band ||
 	    region_open(&r, &j, &t, j.holes, true) < 0 ||
 	    (ahead && region_open(&pf.r, &j, &t, j.holes, !share) < 0))

@@ -84,6 +84,10 @@ struct render_job {
 	double ref;
 	struct shade_slope_params slope;
 	bool quantity;
+	/* The search's reach when known (render_horizon_halo() of this job),
+	 * 0 when it is to be computed (a raster in degrees has a spacing per
+	 * row, so that computing it takes a pass over the rows). */
+	int reach;
 	/* The stack over the bottom's tone, bottom to top (method.md 11),
 	 * and with LAYER_TONES each layer's tone as a plane of its own (the
 	 * bottom's first). */
@@ -158,8 +162,8 @@ bool render_stacked(const struct render_job *job);
 double render_flat_tone(const struct shade_method *m,
                         const struct shade_params *p, const struct stretch *s);
 
-/* The reach of the job's horizon search, pixels (0 without one), and
- * how many planes a pixel carries for the stack's layers. */
+/* The reach of the job's horizon search, pixels (0 without one; -1 with
+ * error_set() on bad parameters): JOB->reach when it is set. */
 int render_horizon_halo(const struct render_job *job);
 
 /* The tiling a job will use (for --explain and the tests). */

@@ -99,6 +99,8 @@ int render_horizon_halo(const struct render_job *job)
 	bool want[3];
 	if (!horizon_wanted(job, want))
 		return 0;
+	if (job->reach > 0)
+		return job->reach;
 	int halo = 0, rows = job->h;
 	double pdx = NAN, pdy = NAN;
 	for (int y = 0; y < rows; y++) {
