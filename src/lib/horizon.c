@@ -79,16 +79,6 @@ struct sample {
 	double d;
 };
 
-static int sample_cmp(const void *x, const void *y)
-{
-	const struct sample *s = x, *t = y;
-	if (s->d != t->d)
-		return s->d < t->d ? -1 : 1;
-	if (s->a != t->a)
-		return s->a < t->a ? -1 : 1;
-	return (s->b > t->b) - (s->b < t->b);
-}
-
 void horizon_offsets_free(struct horizon_offsets *o)
 {
 	if (!o)
@@ -169,7 +159,9 @@ int horizon_offsets_make(const struct horizon_params *p, double ref,
 			s[ns].d = sqrt((a * dy) * (a * dy) + (b * dx) * (b * dx));
 			ns++;
 		}
-		qsort(s, (size_t)ns, sizeof(*s), sample_cmp);
+		/* Already ordered by d: along a direction |a| and |b| never
+		 * shrink as r grows (rounding is monotonic), so d grows, and
+		 * the duplicates are neighbours. */
 		if (m + (size_t)ns > cap) {
 			cap = 2 * cap > m + (size_t)ns ? 2 * cap : m + (size_t)ns;
 			if (offsets_grow(o, cap) < 0)
