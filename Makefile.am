@@ -6,10 +6,10 @@ ACLOCAL_AMFLAGS = -I m4
 # accepts (configure.ac says why each).
 AM_CFLAGS = -std=c11 -Wall -Wextra -Wno-unused-parameter $(OPENMP_CFLAGS) \
 	$(OPT_CFLAGS) \
-	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
+	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS)
 AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src
 AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_FLAGS)
-CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
+CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) -lm
 
 # The shading core: never prints, never exits, knows nothing of argv.
 noinst_LIBRARIES = libexshade.a
@@ -29,7 +29,10 @@ libexshade_a_SOURCES = \
 	src/colormap.h src/colormap.c src/colormap2d.h src/colormap2d.c \
 	src/compose.h src/compose.c src/attention.h src/attention.c \
 	src/principal.h src/principal.c src/overview.h src/overview.c \
-	src/timing.h src/timing.c
+	src/timing.h src/timing.c \
+	src/lib/texture.h src/lib/texture.c \
+	src/lib/texture_transform.h src/lib/texture_transform.c \
+	src/lib/texture_fill.h src/lib/texture_fill.c
 
 # The command line front end.
 bin_PROGRAMS = exshade
@@ -102,14 +105,14 @@ TSAN_CC = clang
 TSAN_FLAGS = -g -O1 -fsanitize=thread -fopenmp -fno-omit-frame-pointer -std=c11 \
 	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src \
 	-fno-math-errno -fno-trapping-math -ffp-contract=off \
-	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
+	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS)
 TSAN_TESTS = tests/cli_threaded.sh tests/cli_georef.sh tests/cli_pipes.sh
 tests/tsan/exshade: $(libexshade_a_SOURCES) $(exshade_SOURCES) $(nodist_exshade_SOURCES)
 	@mkdir -p tests/tsan
 	$(AM_V_CC)$(TSAN_CC) $(TSAN_FLAGS) -o $@ \
 		$(addprefix $(srcdir)/,$(filter %.c,$(libexshade_a_SOURCES) $(exshade_SOURCES))) \
 		$(nodist_exshade_SOURCES) \
-		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
+		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) -lm
 check-tsan: all $(check_PROGRAMS) tests/tsan/exshade
 	@archer="$$($(TSAN_CC) -print-resource-dir)/../../libarcher.so"; \
 	test -f "$$archer" || { echo "check-tsan: $$archer not found (install libomp-14-dev)"; exit 1; }; \
