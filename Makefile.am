@@ -32,7 +32,8 @@ libexshade_a_SOURCES = \
 	src/timing.h src/timing.c \
 	src/lib/texture.h src/lib/texture.c \
 	src/lib/texture_transform.h src/lib/texture_transform.c \
-	src/lib/texture_fill.h src/lib/texture_fill.c
+	src/lib/texture_fill.h src/lib/texture_fill.c \
+	src/lib/texture_tiles.c
 
 # The command line front end.
 bin_PROGRAMS = exshade
