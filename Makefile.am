@@ -7,7 +7,7 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CFLAGS = -std=c11 -Wall -Wextra -Wno-unused-parameter $(OPENMP_CFLAGS) \
 	$(OPT_CFLAGS) \
 	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS)
-AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src
+AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src -I$(top_srcdir)/src/lib
 AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_FLAGS)
 CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) -lm
 
@@ -104,7 +104,7 @@ EXTRA_DIST += tests/valgrind-exshade tests/valgrind.supp tests/valgrind-features
 # libclang-rt-14-dev (Debian 12).
 TSAN_CC = clang
 TSAN_FLAGS = -g -O1 -fsanitize=thread -fopenmp -fno-omit-frame-pointer -std=c11 \
-	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src \
+	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src -I$(top_srcdir)/src/lib \
 	-fno-math-errno -fno-trapping-math -ffp-contract=off \
 	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS)
 TSAN_TESTS = tests/cli_threaded.sh tests/cli_georef.sh tests/cli_pipes.sh
@@ -139,7 +139,7 @@ CLEANFILES += tests/tsan/exshade tests/tsan/probe.tif tests/tsan/probe.err
 FUZZ_SECONDS = 60
 FUZZ_CC = clang
 FUZZ_FLAGS = -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src \
+	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src -I$(top_srcdir)/src/lib \
 	$(GDAL_CFLAGS) -Wno-unknown-pragmas
 FUZZ_CORE = src/error.c src/mem.c src/normals.c src/plan.c src/shade.c \
 	src/shade_lambert.c src/shade_cosine.c src/shade_toon.c \

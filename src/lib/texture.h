@@ -96,10 +96,12 @@ int texture_tiling_init(struct texture_tiling *t, int w, int h, int tile,
 size_t texture_tiling_bytes(const struct texture_tiling *t, int threads);
 /* 0: the exact transform of the whole raster (texture_render()) fits in
  * MEM_LIMIT bytes (0: no limit) with the W x H floats of the grid;
- * 1: it does not, and *T is the tiling with the largest tiles that fit;
+ * 1: it does not, and *T is the tiling with the largest tiles that fit,
+ * counting BAND_BYTES per pixel of a band of tiles (TILE rows of the
+ * raster's width) that the caller holds for its output, 0 for none;
  * -1 (with error_set()): not even the smallest tiling fits. */
 int texture_plan(int w, int h, int holes, int threads, double mem_limit,
-                 struct texture_tiling *t);
+                 double band_bytes, struct texture_tiling *t);
 
 /* The whole raster's share of a tiled render: its low frequencies (and
  * the coarse levels of its fill), from its rows read through READ in

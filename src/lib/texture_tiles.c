@@ -3,25 +3,31 @@
  *
  * The operator K (texture.h) is global: t at a pixel depends on every
  * height of the raster, its kernel falling off only as 1 / r^(2 + alpha).
- * The heights are split in two by frequency, zn = L + H, with
+ * The heights are split in two by frequency, zn = L + H:
  *
- *   L = the DCT coefficients of zn times G(kr) G(kc), where G(k) = 1 for
- *       k <= K/2, 0 from K on, and (1 + cos(pi (k - K/2) / (K/2))) / 2
- *       between (a smooth step: L has only the wavelengths longer than
- *       2N/K pixels, the longest ones fully);
- *   H = zn - L.
+ *   L = the DCT coefficients of zn below K on each axis, K = 4N / HALO,
+ *       times G(kr) G(kc), where G(k) = 1 for k <= K/2, 0 from K on, and
+ *       (1 + cos(pi (k - K/2) / (K/2))) / 2 between: L holds every
+ *       wavelength longer than HALO pixels (2N / k), and none shorter
+ *       than HALO / 2;
+ *   H = zn - L: no wavelength longer than HALO.
  *
- * K L is then computed once for the whole raster from its K x K lowest
- * coefficients, exactly, and K H tile by tile: H has no wavelength
- * longer than 2N/K pixels (none at all beyond 4N/K), and on a scale where
- * H is all ups and downs the kernel, seen from far, is smooth, so that
- * the far parts of H cancel in the convolution: the contribution of H
- * beyond a distance d falls off like the kernel's second derivative,
- * 1 / d^(4 + alpha), times the squared wavelength.  A tile is
- * transformed with a halo of d = HALO pixels of H around it (mirrored
- * at the halo's edge, as the raster is at its own), with 2N/K = HALO:
+ * K L is computed once for the whole raster from its lowest
+ * coefficients, exactly, and K H tile by tile over the tile and a halo
+ * of HALO pixels (mirrored at the halo's edge, as the raster is at its
+ * own).  This is where the split pays: H is all ups and downs on scales
+ * below HALO, and seen from farther than that the kernel is smooth, so
+ * that the parts of H beyond the halo cancel in the convolution: their
+ * contribution falls off like the kernel's second derivative, 1 /
+ * d^(4 + alpha), times the squared wavelength, where K zn's own tail
+ * falls off as 1 / d^(2 + alpha).  So
  *
  *   t(tile) = K_box(zn - L)(tile) + (K L)(tile).
+ *
+ * G's step keeps the top of L's band soft, so that the splines below
+ * need not carry a sharp band edge (a sharp step at K measured 5 times
+ * the error at detail 1.5; a sharp step at K/2, with H down to
+ * wavelengths of 2 HALO, 3 times at detail 2/3).
  *
  * The parts:
  *   - the low coefficients Z[kr][kc], kr < KR, kc < KC: the rows' DCTs
@@ -41,8 +47,10 @@
  *
  * A tile at the raster's edge has the raster's own mirror there, exactly
  * the global transform's.  Measured against the exact global transform
- * (tests/unit_texture.c; tests/bench/texture): see texture_tiling_init()
- * for the sizes chosen.
+ * (tests/unit_texture.c): fractal terrain of 2048^2 in tiles of 512,
+ * halo 64 and 128, detail 0.5 to 1.5: |c - c_global| at most 2.2e-4
+ * (1/18 of a Byte level); real DEMs (jacksboro, Luxembourg with its
+ * nodata) and synthetic 700 x 643, with holes: at most 3e-4.
  *
  * The holes are filled as texture_fill.h says: its coarse levels once
  * for the raster (one more pass), and each strip and tile fills its own
@@ -89,10 +97,10 @@ int texture_tiling_init(struct texture_tiling *t, int w, int h, int tile,
 	t->halo = halo;
 	t->margin = holes ? MARGIN : 0;
 	t->holes = holes;
-	/* Wavelengths down to HALO pixels in the low part, K = 2N / HALO
-	 * (at least 2, so that G has a step), at most N. */
-	t->kc = min_int(w, max_int(2, (2 * w + halo - 1) / halo));
-	t->kr = min_int(h, max_int(2, (2 * h + halo - 1) / halo));
+	/* Wavelengths down to HALO / 2 pixels in the low part: K = 4N / HALO,
+	 * at most N. */
+	t->kc = min_int(w, max_int(1, (4 * w + halo - 1) / halo));
+	t->kr = min_int(h, max_int(1, (4 * h + halo - 1) / halo));
 	t->nc = min_int(w, 4 * t->kc);
 	t->nr = min_int(h, 4 * t->kr);
 	t->tx = (w + tile - 1) / tile;
@@ -139,7 +147,7 @@ size_t texture_tiling_bytes(const struct texture_tiling *t, int threads)
 }
 
 int texture_plan(int w, int h, int holes, int threads, double mem_limit,
-                 struct texture_tiling *t)
+                 double band_bytes, struct texture_tiling *t)
 {
 	double global = (double)w * h * sizeof(float) +
 	                (double)texture_render_bytes(w, h, holes, threads);
@@ -150,7 +158,8 @@ int texture_plan(int w, int h, int holes, int threads, double mem_limit,
 			continue;
 		if (texture_tiling_init(t, w, h, tile, HALO, holes) < 0)
 			return -1;
-		if ((double)texture_tiling_bytes(t, threads) <= mem_limit)
+		double band = (double)min_int(tile, h) * w * band_bytes;
+		if ((double)texture_tiling_bytes(t, threads) + band <= mem_limit)
 			return 1;
 	}
 	error_set("texture shading of %d x %d needs more than %.0f MiB "
@@ -181,7 +190,8 @@ void texture_tile_rects(const struct texture_tiling *t, int tx, int ty,
 	read[3] = min_int(t->h, y1 + e) - ry0;
 }
 
-/* The smooth step G(k) of a low block of K coefficients. */
+/* G(k) of a low block of K coefficients: 1 up to K/2, 0 from K on, a
+ * raised cosine between. */
 static double step(int k, int K)
 {
 	double a = K / 2.0;
