@@ -89,10 +89,11 @@ struct texture_tiling {
  * error_set() for sizes that cannot be tiled so. */
 int texture_tiling_init(struct texture_tiling *t, int w, int h, int tile,
                         int halo, int holes);
-/* The most bytes a render by T holds at once on THREADS threads (the low
- * frequencies, the coarse fill, one tile's work per thread that runs
- * texture_tile() at a time, not counting the caller's heights or
- * output). */
+/* The most bytes a render by T holds at once on THREADS threads: the low
+ * frequencies and the coarse fill, and either the low pass's strip or
+ * one tile's work: the heights of its READ rectangle (the caller's
+ * buffer), their fill, the transform's buffers and TILE x TILE floats of
+ * output (the caller's).  For one tile in flight at a time. */
 size_t texture_tiling_bytes(const struct texture_tiling *t, int threads);
 /* 0: the exact transform of the whole raster (texture_render()) fits in
  * MEM_LIMIT bytes (0: no limit) with the W x H floats of the grid;

@@ -23,9 +23,11 @@ struct fftwf_plan_s *texture_plan_r2r(int n, int howmany, float *buf,
 {
 	fftwf_plan p;
 	fftwf_r2r_kind k = (fftwf_r2r_kind)kind;
+	/* HOWMANY transforms interleaved: element i of transform b at
+	 * i * HOWMANY + b. */
 #pragma omp critical(texture_fftw_planner)
-	p = fftwf_plan_many_r2r(1, &n, howmany, buf, NULL, 1, n, buf, NULL, 1,
-	                        n, &k, FFTW_ESTIMATE);
+	p = fftwf_plan_many_r2r(1, &n, howmany, buf, NULL, howmany, 1, buf,
+	                        NULL, howmany, 1, &k, FFTW_ESTIMATE);
 	if (!p)
 		error_set("FFTW could not plan a DCT of %d x %d values", howmany,
 		          n);
@@ -77,37 +79,35 @@ double texture_operator_weight(const struct texture_operator *op, int kr,
 	return op->factor * pow(op->sx[kc] + op->sy[kr], op->power);
 }
 
-/* Columns C0 .. C0 + N - 1 of G: gathered into BUF (N columns of H
- * floats), DCT-II, weighted, DCT-III, put back. */
+/* Columns C0 .. C0 + N - 1 of G: copied into BUF row by row (H rows of
+ * N floats, interleaved: FFTW transforms the N columns with stride N),
+ * DCT-II, weighted, DCT-III, put back.  Interleaved rather than
+ * transposed, the copies are N floats at a time each way. */
 static void column_block(float *g, size_t stride,
                          const struct texture_operator *op, int c0, int n,
                          float *buf, fftwf_plan fwd, fftwf_plan inv)
 {
 	int h = op->h;
-	for (int i = 0; i < h; i++) {
-		const float *row = g + (size_t)i * stride + c0;
-		for (int b = 0; b < n; b++)
-			buf[(size_t)b * h + i] = row[b];
-	}
+	for (int i = 0; i < h; i++)
+		memcpy(buf + (size_t)i * n, g + (size_t)i * stride + c0,
+		       (size_t)n * sizeof *buf);
 	fftwf_execute_r2r(fwd, buf, buf);
 	/* powf of the sum in float: its rounding, some 1e-7 of the weight,
 	 * is that of the float transform; pow in double takes a third of the
 	 * transform's time. */
 	float factor = (float)op->factor, power = (float)op->power;
-	for (int b = 0; b < n; b++) {
-		float *col = buf + (size_t)b * h;
-		double sx = op->sx[c0 + b];
-		for (int k = 0; k < h; k++)
-			col[k] *= factor * powf((float)(sx + op->sy[k]), power);
-		if (c0 + b == 0)
-			col[0] = 0;
-	}
-	fftwf_execute_r2r(inv, buf, buf);
-	for (int i = 0; i < h; i++) {
-		float *row = g + (size_t)i * stride + c0;
+	for (int k = 0; k < h; k++) {
+		float *row = buf + (size_t)k * n;
+		double sy = op->sy[k];
 		for (int b = 0; b < n; b++)
-			row[b] = buf[(size_t)b * h + i];
+			row[b] *= factor * powf((float)(op->sx[c0 + b] + sy), power);
 	}
+	if (c0 == 0)
+		buf[0] = 0;
+	fftwf_execute_r2r(inv, buf, buf);
+	for (int i = 0; i < h; i++)
+		memcpy(g + (size_t)i * stride + c0, buf + (size_t)i * n,
+		       (size_t)n * sizeof *buf);
 }
 
 int texture_transform(float *g, size_t stride,

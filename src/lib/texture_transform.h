@@ -45,7 +45,9 @@ int texture_transform(float *g, size_t stride,
 size_t texture_transform_bytes(int w, int h, int threads);
 
 /* FFTW's planner is not thread-safe: these make and destroy a plan under
- * one lock, for any caller in the library.  The plans are made with
+ * one lock, for any caller in the library: HOWMANY DCTs of N values
+ * interleaved in BUF (value i of transform b at i * HOWMANY + b), KIND
+ * FFTW_REDFT10 or FFTW_REDFT01, in place.  The plans are made with
  * FFTW_ESTIMATE, so they do not depend on timings: the same sizes and
  * alignments give the same plan, hence the same floats. */
 struct fftwf_plan_s;
