@@ -21,11 +21,12 @@ PKG_CHECK_MODULES([PROJ], [proj >= 6.0], [],
   [AC_MSG_ERROR([PROJ (for GeographicLib's geodesic.h) not found: install libproj-dev (Debian)])])
 PKG_CHECK_MODULES([OPENEXR], [OpenEXR >= 3.1], [],
   [AC_MSG_ERROR([OpenEXR >= 3.1 (C core, openexr.h) not found: install libopenexr-dev (Debian)])])
-# FFTW's single-precision DCTs (REDFT10 / REDFT01) for texture shading; the
-# transforms are parallelised by exshade itself over rows and columns, so
-# neither fftw3f_threads nor fftw3f_omp is linked.
-PKG_CHECK_MODULES([FFTW], [fftw3f >= 3.3], [],
-  [AC_MSG_ERROR([FFTW 3 in single precision (fftw3f) not found: install libfftw3-dev (Debian)])])
+# FFTW's DCTs (REDFT10 / REDFT01) in double for texture shading (as Brown's
+# texture computes them, on float rows); the transforms are parallelised
+# by exshade itself over rows and columns, so neither fftw3_threads nor
+# fftw3_omp is linked.
+PKG_CHECK_MODULES([FFTW], [fftw3 >= 3.3], [],
+  [AC_MSG_ERROR([FFTW 3 (fftw3, double precision) not found: install libfftw3-dev (Debian)])])
 
 # geodesic.h ships with PROJ; make sure it is really there.
 save_CPPFLAGS=$CPPFLAGS

@@ -21,8 +21,8 @@ static double s_of(int k, int n, double d)
 	       w_of(1 - nu) * ((1 - nu) / d) * ((1 - nu) / d);
 }
 
-/* The DCT-II of N values X (stride XS) into Y (stride YS):
- * Y_k = sum_n x_n cos(pi (n + 1/2) k / N). */
+/* The DCT-II of N values X (stride XS) into Y (stride YS), FFTW's
+ * REDFT10: Y_k = 2 sum_n x_n cos(pi (n + 1/2) k / N). */
 static void dct2(const double *x, int xs, double *y, int ys, int n,
                  const double *cosines)
 {
@@ -30,20 +30,21 @@ static void dct2(const double *x, int xs, double *y, int ys, int n,
 		double s = 0;
 		for (int i = 0; i < n; i++)
 			s += x[(size_t)i * xs] * cosines[(size_t)k * n + i];
-		y[(size_t)k * ys] = s;
+		y[(size_t)k * ys] = 2 * s;
 	}
 }
 
-/* Its inverse (a DCT-III, normalised):
- * x_n = (Y_0 + 2 sum_{k>=1} Y_k cos(pi (n + 1/2) k / N)) / N. */
-static void idct2(const double *y, int ys, double *x, int xs, int n,
-                  const double *cosines)
+/* The DCT-III, FFTW's REDFT01:
+ * x_n = Y_0 + 2 sum_{k>=1} Y_k cos(pi (n + 1/2) k / N); after a DCT-II,
+ * 2N times the values. */
+static void dct3(const double *y, int ys, double *x, int xs, int n,
+                 const double *cosines)
 {
 	for (int i = 0; i < n; i++) {
-		double s = y[0];
+		double s = 0;
 		for (int k = 1; k < n; k++)
-			s += 2 * y[(size_t)k * ys] * cosines[(size_t)k * n + i];
-		x[(size_t)i * xs] = s / n;
+			s += y[(size_t)k * ys] * cosines[(size_t)k * n + i];
+		x[(size_t)i * xs] = y[0] + 2 * s;
 	}
 }
 
@@ -58,8 +59,15 @@ static double *cosine_table(int n)
 	return c;
 }
 
-int ref_texture(const double *z, int w, int h, double alpha, double dx,
-                double dy, double zmin, double zmax, double *t)
+/* X rounded to float when ROUND (Brown's stores), else X. */
+static double stored(double x, int round)
+{
+	return round ? (double)(float)x : x;
+}
+
+static int texture(const double *z, int w, int h, double alpha, double dx,
+                   double dy, double zmin, double zmax, int round,
+                   double *t)
 {
 	size_t cells = (size_t)w * h;
 	double *a = malloc(cells * sizeof *a), *b = malloc(cells * sizeof *b);
@@ -67,28 +75,37 @@ int ref_texture(const double *z, int w, int h, double alpha, double dx,
 	int rc = -1;
 	if (!a || !b || !cw || !ch)
 		goto done;
-	double range = zmax - zmin;
+	double range = round ? (double)((float)zmax - (float)zmin) : zmax - zmin;
 	double scale = range > 0 ?
 	        pow(2 / range, 1 - alpha) * pow(2, -alpha) : 0;
 	for (size_t i = 0; i < cells; i++)
-		a[i] = z[i] * scale;
+		a[i] = stored(z[i] * scale, round);
 	/* Z: rows, then columns. */
 	for (int r = 0; r < h; r++)
 		dct2(a + (size_t)r * w, 1, b + (size_t)r * w, 1, w, cw);
+	for (size_t i = 0; i < cells; i++)
+		b[i] = stored(b[i], round);
 	for (int c = 0; c < w; c++)
 		dct2(b + c, w, a + c, w, h, ch);
-	/* T. */
+	/* T, with the pair of DCTs' 1 / (4 w h). */
 	for (int kr = 0; kr < h; kr++)
 		for (int kc = 0; kc < w; kc++) {
 			double s = s_of(kc, w, dx) + s_of(kr, h, dy);
-			double f = pow(2 * M_PI, alpha) * pow(s, alpha / 2);
-			a[(size_t)kr * w + kc] *= kr == 0 && kc == 0 ? 0 : f;
+			double f = pow(2 * M_PI, alpha) * pow(s, alpha / 2) /
+			           (4.0 * w * h);
+			size_t k = (size_t)kr * w + kc;
+			a[k] = kr == 0 && kc == 0 ? 0 :
+			       stored(stored(a[k], round) * f, round);
 		}
 	/* t: columns, then rows. */
 	for (int c = 0; c < w; c++)
-		idct2(a + c, w, b + c, w, h, ch);
+		dct3(a + c, w, b + c, w, h, ch);
+	for (size_t i = 0; i < cells; i++)
+		b[i] = stored(b[i], round);
 	for (int r = 0; r < h; r++)
-		idct2(b + (size_t)r * w, 1, t + (size_t)r * w, 1, w, cw);
+		dct3(b + (size_t)r * w, 1, t + (size_t)r * w, 1, w, cw);
+	for (size_t i = 0; i < cells; i++)
+		t[i] = stored(t[i], round);
 	rc = 0;
 done:
 	free(a);
@@ -96,6 +113,19 @@ done:
 	free(cw);
 	free(ch);
 	return rc;
+}
+
+int ref_texture(const double *z, int w, int h, double alpha, double dx,
+                double dy, double zmin, double zmax, double *t)
+{
+	return texture(z, w, h, alpha, dx, dy, zmin, zmax, 0, t);
+}
+
+int ref_texture_stored(const double *z, int w, int h, double alpha,
+                       double dx, double dy, double zmin, double zmax,
+                       double *t)
+{
+	return texture(z, w, h, alpha, dx, dy, zmin, zmax, 1, t);
 }
 
 double ref_texture_tone(double t, double enhance)

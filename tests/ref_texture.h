@@ -17,6 +17,15 @@
 int ref_texture(const double *z, int w, int h, double alpha, double dx,
                 double dy, double zmin, double zmax, double *t);
 
+/* The same with the values rounded to float where Brown's texture
+ * stores them (the heights times the scale, the rows' DCT-II, the
+ * columns' DCT-II, the weighted coefficients, the columns' DCT-III, t),
+ * zmax - zmin taken in float, each DCT computed in double between: his
+ * float rounding, which is what "Brown's t" holds. */
+int ref_texture_stored(const double *z, int w, int h, double alpha,
+                       double dx, double dy, double zmin, double zmax,
+                       double *t);
+
 /* c = 1/2 + 1/2 tanh(t 2^(E/2 - 1)). */
 double ref_texture_tone(double t, double enhance);
 

@@ -323,6 +323,51 @@ static void case_normalisation(void)
 	         "zscale; no relief; no data");
 }
 
+/* Brown's float rounding: on heights far above their relief (the rows'
+ * sums large), t against the reference rounded where Brown's texture
+ * stores floats, to 1e-6, where the exact reference is farther. */
+static void case_rounding(void)
+{
+	CASE_BEGIN();
+	static const int sizes[][2] = { { 97, 643 }, { 256, 200 } };
+	double near = 0, far = 0;
+	for (size_t s = 0; s < sizeof sizes / sizeof *sizes; s++) {
+		struct grid g;
+		synthetic(&g, sizes[s][0], sizes[s][1], (unsigned)s + 20);
+		size_t n = (size_t)g.w * g.h;
+		double *z = malloc(n * sizeof *z), *rs = malloc(n * sizeof *rs),
+		       *re = malloc(n * sizeof *re);
+		for (size_t i = 0; i < n; i++) {
+			g.z[i] += 4000;
+			z[i] = g.z[i];
+		}
+		for (int a = 0; a < 2; a++) {
+			struct texture_params p = params_of(&g, a ? 1.5 : 2.0 / 3, 0);
+			float *t = render(&g, &p);
+			ref_texture_stored(z, g.w, g.h, p.alpha, p.dx, p.dy, p.zmin,
+			                   p.zmax, rs);
+			ref_texture(z, g.w, g.h, p.alpha, p.dx, p.dy, p.zmin, p.zmax,
+			            re);
+			for (size_t i = 0; t && i < n; i++) {
+				near = fabs(t[i] - rs[i]) > near ? fabs(t[i] - rs[i]) : near;
+				far = fabs(rs[i] - re[i]) > far ? fabs(rs[i] - re[i]) : far;
+			}
+			CHECK(t != NULL, "render");
+			free(t);
+		}
+		free(z);
+		free(rs);
+		free(re);
+		grid_free(&g);
+	}
+	printf("# heights 4000 m up: |t - stored reference| %.3g, the stored "
+	       "reference against the exact one %.3g\n", near, far);
+	CHECK(near <= 1e-6 && far > 10 * near, "t is %.3g from Brown's rounding "
+	      "(which is %.3g from the exact t)", near, far);
+	CASE_END("Brown's float rounding: t within 1e-6 of the reference "
+	         "rounded where his program stores floats");
+}
+
 static const char *const REAL[] = {
 	"jacksboro_fault_dem.tif", "olinda_dem_utm25s.tif",
 	"volcano_maunga_whau.tif", "n43.tif", "pysheds_dem_fortworth.tif"
@@ -827,6 +872,7 @@ int main(void)
 	CPLSetConfigOption("GDAL_PAM_ENABLED", "NO");
 	case_synthetic();
 	case_normalisation();
+	case_rounding();
 	case_real();
 	case_brown();
 	case_threads();

@@ -26,7 +26,8 @@ double texture_axis(int k, int n, double d)
 
 double texture_gain(const struct texture_params *p)
 {
-	double range = fabs(p->zscale) * (p->zmax - p->zmin);
+	float span = (float)p->zmax - (float)p->zmin;
+	double range = fabs(p->zscale) * span;
 	if (!(range > 0) || !isfinite(range))
 		return 0;
 	return p->zscale * pow(2 / range, 1 - p->alpha) * pow(2, -p->alpha);
@@ -53,16 +54,16 @@ struct finish {
 	const unsigned char *hole;   /* or NULL */
 	int tone;
 	float k2;                    /* 2^(E/2) = twice the tanh's factor */
-	double zmid, gain;
+	double gain;
 };
 
-/* The first pass of texture_render(): row I of zn. */
+/* The first pass of texture_render(): row I of zn, rounded to float. */
 static void source_row(void *arg, int i, float *zn)
 {
 	const struct finish *f = arg;
 	const float *z = f->z + (size_t)i * f->stride;
 	for (int j = 0; j < f->w; j++)
-		zn[j] = (float)((z[j] - f->zmid) * f->gain);
+		zn[j] = (float)(z[j] * f->gain);
 }
 
 static void finish_row(void *arg, int i, const float *t)
@@ -111,8 +112,7 @@ int texture_render(float *z, int w, int h, size_t stride,
 	if (texture_operator_init(&op, w, h, p->alpha, p->dx, p->dy) < 0)
 		goto cleanup;
 	struct finish f = { z, stride, w, hole, p->tone,
-	                    (float)pow(2, p->enhance / 2),
-	                    0.5 * (p->zmin + p->zmax), texture_gain(p) };
+	                    (float)pow(2, p->enhance / 2), texture_gain(p) };
 	rc = texture_transform(z, stride, &op, source_row, 0, h, finish_row, &f);
 cleanup:
 	texture_operator_free(&op);

@@ -4,7 +4,7 @@
  * With alpha the detail, heights z in metres on an R x C grid of spacing
  * dx, dy:
  *
- *   zn = (z - zmid) (2 / (zmax - zmin))^(1 - alpha) 2^(-alpha)
+ *   zn = z (2 / (zmax - zmin))^(1 - alpha) 2^(-alpha)
  *   t  = DCT-III(T) / (4 R C),  T = DCT-II(zn) (2 pi)^alpha
  *                                   (Sx(kc) + Sy(kr))^(alpha / 2),
  *        T[0][0] = 0
@@ -13,11 +13,13 @@
  *   c  = 1/2 + 1/2 tanh(t 2^(E/2 - 1))
  *
  * (DCT-II and DCT-III unnormalised, FFTW's REDFT10 and REDFT01: a pair
- * is 2n times the identity on each axis.)  zmid = (zmin + zmax) / 2 is
- * taken off before the transform: T[0][0] = 0 makes t blind to a
- * constant, and the transform in float keeps 7 digits of the relief
- * instead of 7 digits of the heights.  The holes are filled first
- * (texture_fill.h) and are NaN in the output.
+ * is 2n times the identity on each axis.)  The global transform
+ * computes it as Brown's texture does, float between the passes and
+ * double within them (texture_transform.c), so that its floats are his
+ * to some 1e-7 where the float rounding itself is 1e-4; the tiles take
+ * zmid = (zmin + zmax) / 2 off first (T[0][0] = 0 makes t blind to a
+ * constant), which makes their own rounding smaller.  The holes are
+ * filled first (texture_fill.h) and are NaN in the output.
  *
  * Two ways to render:
  *   - texture_render(): the exact global transform of a whole grid in
@@ -52,8 +54,9 @@ struct texture_params {
 double texture_spline(double nu);
 /* S(k) of an axis of N cells of spacing D, as Sx above. */
 double texture_axis(int k, int n, double d);
-/* zn = gain (z - zmid): zscale (2 / (|zscale| (zmax - zmin)))^(1 - alpha)
- * 2^(-alpha); 0 for a raster without relief (t is then 0). */
+/* zn = gain z: zscale (2 / (|zscale| (zmax - zmin)))^(1 - alpha)
+ * 2^(-alpha), zmax - zmin in float as Brown takes it; 0 for a raster
+ * without relief (t is then 0). */
 double texture_gain(const struct texture_params *p);
 /* c of t. */
 float texture_tone(float t, double enhance);

@@ -193,16 +193,17 @@ static void level_relax(struct level *a)
 	}
 }
 
-/* Levels LV[1..] built from LV[0] until one has no hole (or is one cell,
- * or is level MAX of them), then filled back down to LV[0]: each level's
- * holes from the one above, relaxed.  PARENT, when not NULL, stands for
- * the level above the last built when that one still has holes.  The
- * levels built here are freed. */
+/* Levels LV[1..] built from LV[0] until one has no hole or is level MAX,
+ * then filled back down to LV[0]: each level's holes from the one above,
+ * relaxed.  PARENT, when not NULL, stands for level MAX + 1 (the
+ * raster's coarse fill), from which level MAX's holes start; without it
+ * the pyramid also ends at a single cell, a hole only where the raster
+ * has no valid pixel at all.  The levels built here are freed. */
 static int cascade(struct level *lv, int max, const struct level *parent)
 {
 	int n = 1, rc = 0;
 	while (lv[n - 1].holes > 0 && n - 1 < max &&
-	       (lv[n - 1].w > 1 || lv[n - 1].h > 1)) {
+	       (parent || lv[n - 1].w > 1 || lv[n - 1].h > 1)) {
 		if (level_down(&lv[n - 1], &lv[n]) < 0) {
 			rc = -1;
 			goto cleanup;

@@ -31,9 +31,9 @@
  *
  * The parts:
  *   - the low coefficients Z[kr][kc], kr < KR, kc < KC: the rows' DCTs
- *     (FFTW, float) of the whole raster read in strips, their first KC
+ *     (FFTW) of the whole raster read in strips, their first KC
  *     coefficients summed down the columns against 2 cos(pi (i + 1/2)
- *     kr / R) in double;
+ *     kr / R), in double;
  *   - L and K L as cubic B-splines on an NR x NC grid (NR = 4 KR: eight
  *     nodes per shortest wavelength): node m at pixel (m + 1/2) R/NR -
  *     1/2, so that the DCT-III of size NR of the zero-padded coefficients
@@ -202,11 +202,25 @@ static double step(int k, int K)
 	return 0.5 * (1 + cos(M_PI * (k - a) / (K - a)));
 }
 
-/* A row of the raster's zn in ROW (W floats), from its heights Z. */
-static void zn_row(const struct texture_low *lo, const float *z, float *row)
+/* A row of the raster's zn in ROW (W values, rounded to float as the
+ * tiles take them), from its heights Z. */
+static void zn_row(const struct texture_low *lo, const float *z, double *row)
 {
 	for (int j = 0; j < lo->t.w; j++)
 		row[j] = (float)((z[j] - lo->zmid) * lo->gain);
+}
+
+/* Whether the N heights Z have a NaN, which a tiling without holes
+ * cannot take (with error_set()). */
+static int has_nan(const float *z, size_t n)
+{
+	for (size_t i = 0; i < n; i++)
+		if (isnan(z[i])) {
+			error_set("texture tiles: nodata in a raster tiled as having "
+			          "none");
+			return 1;
+		}
+	return 0;
 }
 
 /* Z[kr][kc] of the whole raster into SUM (kr x kc, row-major). */
@@ -218,9 +232,9 @@ static int low_coefficients(struct texture_low *lo, texture_reader read,
 	int rows = min_int(h, strip_rows(t)), m = t->margin;
 	int cap = min_int(h, rows + 2 * m + (1 << TEXTURE_FILL_LEVEL));
 	float *z = malloc((size_t)cap * w * sizeof *z);
-	float *a = malloc((size_t)rows * kc * sizeof *a);
-	float *probe = fftwf_malloc((size_t)w * sizeof *probe);
-	fftwf_plan plan = NULL;
+	double *a = malloc((size_t)rows * kc * sizeof *a);
+	double *probe = fftw_malloc((size_t)w * sizeof *probe);
+	fftw_plan plan = NULL;
 	int rc = -1;
 	if (!z || !a || !probe) {
 		error_set("out of memory for the low frequencies of a %d x %d "
@@ -241,10 +255,12 @@ static int low_coefficients(struct texture_low *lo, texture_reader read,
 		    texture_fill_region(lo->fill, z, (size_t)w, 0, ry0, w,
 		                        ry1 - ry0, NULL) < 0)
 			goto cleanup;
+		if (!lo->fill && has_nan(z, (size_t)(ry1 - ry0) * w))
+			goto cleanup;
 		int failed = 0;
 #pragma omp parallel
 		{
-			float *buf = fftwf_malloc((size_t)w * sizeof *buf);
+			double *buf = fftw_malloc((size_t)w * sizeof *buf);
 			if (!buf) {
 #pragma omp atomic write
 				failed = 1;
@@ -254,10 +270,11 @@ static int low_coefficients(struct texture_low *lo, texture_reader read,
 				if (!buf)
 					continue;
 				zn_row(lo, z + (size_t)(y0 - ry0 + i) * w, buf);
-				fftwf_execute_r2r(plan, buf, buf);
-				memcpy(a + (size_t)i * kc, buf, (size_t)kc * sizeof *a);
+				fftw_execute_r2r(plan, buf, buf);
+				for (int j = 0; j < kc; j++)
+					a[(size_t)i * kc + j] = buf[j];
 			}
-			fftwf_free(buf);
+			fftw_free(buf);
 		}
 		if (failed) {
 			error_set("out of memory for a DCT buffer of %d floats", w);
@@ -270,7 +287,7 @@ static int low_coefficients(struct texture_low *lo, texture_reader read,
 			double *s = sum + (size_t)k * kc;
 			for (int i = 0; i < n; i++) {
 				double c = 2 * cos(M_PI * (y0 + i + 0.5) * k / h);
-				const float *ai = a + (size_t)i * kc;
+				const double *ai = a + (size_t)i * kc;
 				for (int j = 0; j < kc; j++)
 					s[j] += c * ai[j];
 			}
@@ -279,7 +296,7 @@ static int low_coefficients(struct texture_low *lo, texture_reader read,
 	rc = 0;
 cleanup:
 	texture_plan_destroy(plan);
-	fftwf_free(probe);
+	fftw_free(probe);
 	free(a);
 	free(z);
 	return rc;
@@ -287,37 +304,44 @@ cleanup:
 
 /* The spline of a field on the NR x NC grid from its coefficients U
  * (kr x kc, normalised: the field is their DCT-III): zero-padded,
- * divided by the B-spline's response, DCT-III'd (FFTW float). */
+ * divided by the B-spline's response, DCT-III'd along the rows (only the
+ * first kr are not 0) and then the columns, in double, into OUT. */
 static int spline_field(const struct texture_tiling *t, const double *u,
                         float *out)
 {
-	int nr = t->nr, nc = t->nc;
-	float *g = fftwf_malloc((size_t)nr * nc * sizeof *g);
-	fftwf_plan p = NULL;
-	if (!g) {
+	int nr = t->nr, nc = t->nc, n = nr > nc ? nr : nc, rc = -1;
+	double *line = fftw_malloc((size_t)n * sizeof *line);
+	fftw_plan pr = NULL, pc = NULL;
+	if (!line) {
 		error_set("out of memory for the low frequencies' grid");
 		return -1;
 	}
-	memset(g, 0, (size_t)nr * nc * sizeof *g);
+	if (!(pr = texture_plan_r2r(nc, 1, line, FFTW_REDFT01)) ||
+	    !(pc = texture_plan_r2r(nr, 1, line, FFTW_REDFT01)))
+		goto cleanup;
+	memset(out, 0, (size_t)nr * nc * sizeof *out);
 	for (int i = 0; i < t->kr; i++) {
 		double br = (2 + cos(M_PI * i / nr)) / 3;
-		for (int j = 0; j < t->kc; j++) {
-			double bc = (2 + cos(M_PI * j / nc)) / 3;
-			g[(size_t)i * nc + j] = (float)(u[(size_t)i * t->kc + j] / (br * bc));
-		}
+		for (int j = 0; j < nc; j++)
+			line[j] = j < t->kc ? u[(size_t)i * t->kc + j] /
+			                      (br * (2 + cos(M_PI * j / nc)) / 3) : 0;
+		fftw_execute_r2r(pr, line, line);
+		for (int j = 0; j < nc; j++)
+			out[(size_t)i * nc + j] = (float)line[j];
 	}
-#pragma omp critical(texture_fftw_planner)
-	p = fftwf_plan_r2r_2d(nr, nc, g, out, FFTW_REDFT01, FFTW_REDFT01,
-	                      FFTW_ESTIMATE);
-	if (!p) {
-		fftwf_free(g);
-		error_set("FFTW could not plan a DCT of %d x %d", nr, nc);
-		return -1;
+	for (int j = 0; j < nc; j++) {
+		for (int i = 0; i < nr; i++)
+			line[i] = out[(size_t)i * nc + j];
+		fftw_execute_r2r(pc, line, line);
+		for (int i = 0; i < nr; i++)
+			out[(size_t)i * nc + j] = (float)line[i];
 	}
-	fftwf_execute(p);
-	texture_plan_destroy(p);
-	fftwf_free(g);
-	return 0;
+	rc = 0;
+cleanup:
+	texture_plan_destroy(pr);
+	texture_plan_destroy(pc);
+	fftw_free(line);
+	return rc;
 }
 
 struct texture_low *texture_low_new(const struct texture_tiling *t,
@@ -337,8 +361,8 @@ struct texture_low *texture_low_new(const struct texture_tiling *t,
 	lo->zmid = 0.5 * (p->zmin + p->zmax);
 	lo->k2 = (float)pow(2, p->enhance / 2);
 	size_t cells = (size_t)t->nr * t->nc, low = (size_t)t->kr * t->kc;
-	lo->cl = fftwf_malloc(cells * sizeof *lo->cl);
-	lo->ck = fftwf_malloc(cells * sizeof *lo->ck);
+	lo->cl = malloc(cells * sizeof *lo->cl);
+	lo->ck = malloc(cells * sizeof *lo->ck);
 	sum = malloc(low * sizeof *sum);
 	u = malloc(low * sizeof *u);
 	if (!lo->cl || !lo->ck || !sum || !u) {
@@ -386,8 +410,8 @@ void texture_low_free(struct texture_low *lo)
 	if (!lo)
 		return;
 	texture_fill_coarse_free(lo->fill);
-	fftwf_free(lo->cl);
-	fftwf_free(lo->ck);
+	free(lo->cl);
+	free(lo->ck);
 	free(lo);
 }
 
@@ -540,6 +564,10 @@ int texture_tile(const struct texture_low *lo, int tx, int ty, float *z,
 		if (texture_fill_region(lo->fill, z, zstride, rd[0], rd[1], rd[2],
 		                        rd[3], hole) < 0)
 			goto cleanup;
+	} else {
+		for (int i = 0; i < rd[3]; i++)
+			if (has_nan(z + (size_t)i * zstride, (size_t)rd[2]))
+				return -1;
 	}
 	j.lo = lo;
 	j.z = z + (size_t)(by - rd[1]) * zstride + (bx - rd[0]);

@@ -1,7 +1,7 @@
 /* texture_transform.h - the fractional Laplacian of texture shading on a
  * grid, by FFTW's DCTs in single precision (see texture.h for the
  * formula): rows DCT-II, columns DCT-II, the weights, columns DCT-III,
- * rows DCT-III. */
+ * rows DCT-III, in double, the grid in float between them. */
 #ifndef TEXTURE_TRANSFORM_H
 #define TEXTURE_TRANSFORM_H
 
@@ -50,9 +50,9 @@ size_t texture_transform_bytes(int w, int h, int threads);
  * FFTW_REDFT10 or FFTW_REDFT01, in place.  The plans are made with
  * FFTW_ESTIMATE, so they do not depend on timings: the same sizes and
  * alignments give the same plan, hence the same floats. */
-struct fftwf_plan_s;
-struct fftwf_plan_s *texture_plan_r2r(int n, int howmany, float *buf,
-                                      int kind);
-void texture_plan_destroy(struct fftwf_plan_s *p);
+struct fftw_plan_s;
+struct fftw_plan_s *texture_plan_r2r(int n, int howmany, double *buf,
+                                     int kind);
+void texture_plan_destroy(struct fftw_plan_s *p);
 
 #endif
