@@ -5,13 +5,14 @@
  * Byte rows (1 + round(254 c), 0 for nodata), so that the peak RSS is
  * the library's and GDAL's small cache, not an output driver's.
  *
- *   texture_bench [-d DETAIL] [-E ENHANCE] [-m MIB] [-T TILE] DEM OUT.raw
+ *   texture_bench [-d DETAIL] [-E ENHANCE] [-m|-M MIB] [-T TILE] DEM OUT.raw
  *   texture_bench -c A.raw B.raw      compare two outputs
  *
- * -m 0 (the default): the global transform.  -m MIB: the peak RSS the
- * process may reach; the library is planned within it less what the
- * process holds before the render (its libraries) and GDAL's cache
- * (16 MiB).  -T forces tiles of TILE (halo 256).  Spacing: the CRS's metres, or for a raster in degrees the
+ * -m MIB: texture_plan()'s limit (as --mem-limit), 0 (the default) for
+ * the global transform; -M MIB: the peak RSS the process may reach, the
+ * library planned within it less what the process holds before the
+ * render (its libraries) and GDAL's cache (16 MiB).  -T forces tiles of
+ * TILE (halo 256).  Spacing: the CRS's metres, or for a raster in degrees the
  * geodesic spacing at its middle latitude on WGS 84.  Prints the plan,
  * the wall times of its passes and the peak RSS. */
 #include <fcntl.h>
@@ -108,13 +109,14 @@ static int compare(const char *a, const char *b)
 
 int main(int argc, char **argv)
 {
-	double alpha = 2.0 / 3, enhance = 2, mib = 0;
+	double alpha = 2.0 / 3, enhance = 2, mib = 0, peak = 0;
 	int forced = 0, opt;
-	while ((opt = getopt(argc, argv, "d:E:m:T:c")) != -1) {
+	while ((opt = getopt(argc, argv, "d:E:m:M:T:c")) != -1) {
 		switch (opt) {
 		case 'd': alpha = atof(optarg); break;
 		case 'E': enhance = atof(optarg); break;
 		case 'm': mib = atof(optarg); break;
+		case 'M': peak = atof(optarg); break;
 		case 'T': forced = atoi(optarg); break;
 		case 'c':
 			if (argc - optind != 2)
@@ -125,7 +127,7 @@ int main(int argc, char **argv)
 	}
 	if (argc - optind != 2) {
 		fprintf(stderr, "usage: texture_bench [-d DETAIL] [-E ENHANCE] "
-		        "[-m MIB] [-T TILE] DEM OUT.raw | -c A B\n");
+		        "[-m|-M MIB] [-T TILE] DEM OUT.raw | -c A B\n");
 		return 2;
 	}
 	GDALAllRegister();
@@ -181,10 +183,11 @@ int main(int argc, char **argv)
 	}
 	int threads = omp_get_max_threads();
 	struct texture_tiling t;
-	double limit = mib > 0 ? (mib - peak_mib() - 16) * 1048576 : 0;
-	if (mib > 0 && limit <= 0) {
+	double limit = peak > 0 ? (peak - peak_mib() - 16) * 1048576
+	                        : mib * 1048576;
+	if (peak > 0 && limit <= 0) {
 		fprintf(stderr, "texture_bench: %.0f MiB leaves nothing for the "
-		        "render\n", mib);
+		        "render\n", peak);
 		return 1;
 	}
 	int mode = forced ? (texture_tiling_init(&t, w, h, forced, 256, holes),
