@@ -46,11 +46,13 @@
  *     and the transform of the box (tile and halo) of zn - L.
  *
  * A tile at the raster's edge has the raster's own mirror there, exactly
- * the global transform's.  Measured against the exact global transform
- * (tests/unit_texture.c): fractal terrain of 2048^2 in tiles of 512,
+ * the global transform's.  Measured against the exact global transform:
+ * spectral fractals of 2048^2 (power ~ f^-3.6 and f^-5) in tiles of 512,
  * halo 64 and 128, detail 0.5 to 1.5: |c - c_global| at most 2.2e-4
- * (1/18 of a Byte level); real DEMs (jacksboro, Luxembourg with its
- * nodata) and synthetic 700 x 643, with holes: at most 3e-4.
+ * (1/18 of a Byte level); tests/unit_texture.c (synthetic 700 x 643 with
+ * and without holes, jacksboro, Luxembourg with its nodata): at most
+ * 3e-4; tests/bench/texture (make-sample's 8192^2 fractal, tiles of 2048
+ * in 64 MiB): 0.054 % of the pixels 1 Byte level apart, none more.
  *
  * The holes are filled as texture_fill.h says: its coarse levels once
  * for the raster (one more pass), and each strip and tile fills its own
