@@ -47,7 +47,7 @@
  *
  * A tile at the raster's edge has the raster's own mirror there, exactly
  * the global transform's.  Measured against the exact global transform:
- * spectral fractals of 2048^2 (power ~ f^-3.6 and f^-5) in tiles of 512,
+ * spectral fractals of 2048^2 (power ~ f^-3.6 and f^-4.2) in tiles of 512,
  * halo 64 and 128, detail 0.5 to 1.5: |c - c_global| at most 2.2e-4
  * (1/18 of a Byte level); tests/unit_texture.c (synthetic 700 x 643 with
  * and without holes, jacksboro, Luxembourg with its nodata): at most
