@@ -62,8 +62,8 @@ double texture_gain(const struct texture_params *p);
 float texture_tone(float t, double enhance);
 
 /* t (or c, with P->tone) of the W x H grid Z (rows STRIDE floats apart,
- * NaN for nodata), in place; NaN at the holes.  0, or -1 with
- * error_set(). */
+ * NaN for nodata), in place; NaN at the holes; t rounded as Brown's
+ * texture rounds it.  0, or -1 with error_set(). */
 int texture_render(float *z, int w, int h, size_t stride,
                    const struct texture_params *p);
 /* The bytes texture_render() allocates besides the grid, at most, on
@@ -87,9 +87,11 @@ struct texture_tiling {
 	int tx, ty;          /* tiles across and down */
 };
 
-/* *T for tiles of side TILE with a halo HALO (the low frequencies follow
- * from the halo: wavelengths down to about HALO pixels).  0, or -1 with
- * error_set() for sizes that cannot be tiled so. */
+/* *T for tiles of side TILE with a halo HALO; the low frequencies follow
+ * from the halo: every wavelength longer than HALO pixels, tapering to
+ * none at HALO / 2.  HOLES: whether the raster may have NaN (without,
+ * a NaN read is an error).  0, or -1 with error_set() for sizes that
+ * cannot be tiled so. */
 int texture_tiling_init(struct texture_tiling *t, int w, int h, int tile,
                         int halo, int holes);
 /* The most bytes a render by T holds at once on THREADS threads: the low
