@@ -24,6 +24,7 @@ libexshade_a_SOURCES = \
 	src/lib/shade.h src/lib/shade.c src/lib/shade_lambert.c src/lib/shade_cosine.c \
 	src/lib/shade_toon.c src/lib/shade_exaggerated.c src/lib/shade_multidirectional.c \
 	src/lib/shade_combined.c src/lib/shade_igor.c src/lib/shade_curvature.c \
+	src/lib/shade_texture.c \
 	src/lib/grid.h src/lib/grid.c \
 	src/lib/smooth.h src/lib/smooth.c src/lib/gauss.h src/lib/gauss.c \
 	src/lib/convolve_variant.h src/lib/smooth_exact.c \
@@ -40,7 +41,7 @@ libexshade_a_SOURCES = \
 	src/lib/texture.h src/lib/texture.c \
 	src/lib/texture_transform.h src/lib/texture_transform.c \
 	src/lib/texture_fill.h src/lib/texture_fill.c \
-	src/lib/texture_tiles.c
+	src/lib/texture_tiles.c src/lib/texture_run.h src/lib/texture_run.c
 
 # The command line front end (src/cli): the only code that prints.
 bin_PROGRAMS = exshade
@@ -160,17 +161,19 @@ FUZZ_CORE = src/lib/error.c src/lib/mem.c src/lib/normals.c src/lib/plan.c \
 	src/lib/smooth_pyramid.c src/lib/tiles.c src/lib/team.c \
 	src/lib/render.c src/lib/render_plan.c src/lib/render_single.c \
 	src/lib/render_multiscale.c src/lib/region.c src/lib/prefetch.c \
-	src/lib/attention.c src/lib/principal.c src/lib/timing.c
+	src/lib/attention.c src/lib/principal.c src/lib/timing.c \
+	src/lib/shade_texture.c src/lib/texture.c src/lib/texture_transform.c \
+	src/lib/texture_fill.c src/lib/texture_tiles.c src/lib/texture_run.c
 fuzz:
 	mkdir -p tests/fuzz/bin tests/fuzz/run/options tests/fuzz/run/render \
 		tests/fuzz/run/colormap
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_options \
 		$(srcdir)/tests/fuzz/fuzz_options.c $(srcdir)/src/cli/opt.c \
 		$(srcdir)/src/cli/opt_table.c $(srcdir)/src/cli/opt_value.c $(srcdir)/src/cli/msg.c \
-		$(addprefix $(srcdir)/,$(FUZZ_CORE)) $(GDAL_LIBS) -lm
+		$(addprefix $(srcdir)/,$(FUZZ_CORE)) $(GDAL_LIBS) $(FFTW_LIBS) -lm
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_render \
 		$(srcdir)/tests/fuzz/fuzz_render.c $(addprefix $(srcdir)/,$(FUZZ_CORE)) \
-		$(GDAL_LIBS) -lm
+		$(GDAL_LIBS) $(FFTW_LIBS) -lm
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_colormap \
 		$(srcdir)/tests/fuzz/fuzz_colormap.c $(srcdir)/src/lib/colormap.c \
 		$(srcdir)/src/lib/error.c -lm

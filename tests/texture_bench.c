@@ -192,7 +192,7 @@ int main(int argc, char **argv)
 	}
 	int mode = forced ? (texture_tiling_init(&t, w, h, forced, 256, holes),
 	                     1)
-	                  : texture_plan(w, h, holes, threads, limit, 0, &t);
+	                  : texture_plan(w, h, holes, threads, limit, 0, 0, &t);
 	if (mode < 0) {
 		fprintf(stderr, "texture_bench: %s\n", error_message());
 		return 1;

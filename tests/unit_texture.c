@@ -849,19 +849,19 @@ static void case_plan(void)
 {
 	CASE_BEGIN();
 	struct texture_tiling t;
-	CHECK(texture_plan(4096, 4096, 0, 2, 0, 1, &t) == 0, "no limit: global");
-	CHECK(texture_plan(4096, 4096, 0, 2, 1e9, 1, &t) == 0, "1 GB: global");
-	int r = texture_plan(8192, 8192, 1, 2, 64 << 20, 1, &t);
+	CHECK(texture_plan(4096, 4096, 0, 2, 0, 1, 0, &t) == 0, "no limit: global");
+	CHECK(texture_plan(4096, 4096, 0, 2, 1e9, 1, 0, &t) == 0, "1 GB: global");
+	int r = texture_plan(8192, 8192, 1, 2, 64 << 20, 1, 0, &t);
 	CHECK(r == 1 && texture_tiling_bytes(&t, 2) <= (size_t)64 << 20,
 	      "8192^2 in 64 MiB: tiles (%d), %zu bytes", r,
 	      r == 1 ? texture_tiling_bytes(&t, 2) : 0);
 	printf("# 8192^2 in 64 MiB: tiles of %d, halo %d, %.1f MiB\n", t.tile,
 	       t.halo, texture_tiling_bytes(&t, 2) / 1048576.0);
-	r = texture_plan(32768, 32768, 1, 2, 256 << 20, 1, &t);
+	r = texture_plan(32768, 32768, 1, 2, 256 << 20, 1, 0, &t);
 	CHECK(r == 1, "32768^2 in 256 MiB");
 	printf("# 32768^2 in 256 MiB: tiles of %d, halo %d, %.1f MiB\n", t.tile,
 	       t.halo, texture_tiling_bytes(&t, 2) / 1048576.0);
-	CHECK(texture_plan(32768, 32768, 1, 2, 1 << 20, 1, &t) == -1,
+	CHECK(texture_plan(32768, 32768, 1, 2, 1 << 20, 1, 0, &t) == -1,
 	      "1 MiB is too little");
 	CASE_END("the plan: global when it fits, else the largest tiles that do");
 }

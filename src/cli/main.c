@@ -27,6 +27,7 @@
 #include "plan.h"
 #include "render.h"
 #include "spacing.h"
+#include "texture_run.h"
 #include "timing.h"
 #include "tune.h"
 
@@ -301,6 +302,41 @@ static void make_job(const struct options *o, struct dem *d,
 	job->heights = o->tint != NULL;
 	job->layers = o->layers;
 	job->principal = o->principal;
+	/* -m texture: one spacing for the whole raster (method.md 9). */
+	job->texture.alpha = o->detail;
+	job->texture.enhance = o->enhance;
+	job->texture.tone = 1;
+	if (job->method->global)
+		spacing_middle(sp, d->gt, d->srs, &job->texture.dx,
+		               &job->texture.dy);
+}
+
+/* -m texture on a conformal raster whose rows the spacing measures on
+ * the ground one by one (the Mercator rule, method.md 1; a raster in
+ * degrees is not conformal, and takes the middle's spacing alone): t of
+ * each row times the ratio of its scale to the middle's, to the power
+ * alpha (texture_run.h), as Brown's texture -mercator.  The gains
+ * (malloc'd, NULL for none) into the job.  0 or -1. */
+static int texture_gains(const struct spacing *sp, struct render_job *job,
+                         float **gains)
+{
+	int failed = 0;
+	*gains = NULL;
+	if (!job->method->global || sp->kind == SPACING_GEOGRAPHIC)
+		return 0;
+	*gains = texture_run_row_gains(sp->dx, sp->height, job->texture.dx,
+	                               job->texture.alpha, &failed);
+	job->texture.row_gain = *gains;
+	return failed ? -1 : 0;
+}
+
+/* -m texture: plane 0 is t where the output holds the values themselves
+ * (Float32 or EXR, grey, no colour map or tint), else the tone c. */
+static void texture_values(const struct options *o, const struct compose *k,
+                         struct render_job *job)
+{
+	bool values = output_is_exr(o->format) || o->type == GDT_Float32;
+	job->texture.tone = !(values && !k->map && !k->map2d && !k->tint);
 }
 
 /* Attention (--focus): the focus in raster pixels, and how distances are
@@ -411,6 +447,14 @@ static void make_names(const struct options *o, const struct render_job *job,
 		         job->shade.k[i]);
 	int m = 0;
 	n->meta[m++] = CPLStrdup(CPLSPrintf("method=%s", job->method->name));
+	if (job->method->global) {
+		n->meta[m++] = CPLStrdup(CPLSPrintf(
+			"texture=detail %.9g enhance %.9g; %s", job->texture.alpha,
+			job->texture.enhance, job->texture.tone
+			? "c = 1/2 + 1/2 tanh(t 2^(E/2 - 1))" : "t"));
+		n->metadata = n->meta;
+		return;
+	}
 	n->meta[m++] = CPLStrdup(CPLSPrintf("light=azimuth %.9g altitude %.9g",
 	                                     o->azimuth, o->altitude));
 	if (job->lights == 2)
@@ -446,6 +490,7 @@ static int run(const struct options *o)
 	struct compose compose;
 	struct names names = { 0 };
 	struct sink sink = { 0 };
+	float *gains = NULL;
 	int ticks = -1;
 
 	/* Refuse early what cannot work: a raster onto a terminal. */
@@ -505,6 +550,8 @@ static int run(const struct options *o)
 	if (make_ground(o, d, sp, &ground, &sigma1) < 0)
 		goto fail;
 	make_job(o, d, sp, &ground, sigma1, win, &job);
+	if (texture_gains(sp, &job, &gains) < 0)
+		goto fail;
 	struct attention attention;
 	if (o->has_focus) {
 		make_attention(o, d, sp, &attention);
@@ -513,6 +560,7 @@ static int run(const struct options *o)
 	if (colours_load(o, d, &colours) < 0)
 		goto fail;
 	make_compose(o, &job, &colours, &compose);
+	texture_values(o, &compose, &job);
 	make_names(o, &job, &names);
 	int nbands = compose_bands(&compose);
 	struct output_band bands[3 + 1 + 2 * (XS_MAX_SCALES + 1)];
@@ -587,13 +635,24 @@ static int run(const struct options *o)
 	 * and is made again with the reference. */
 	if (job.method->multiscale && strcmp(job.smooth->name, "exact") != 0)
 		job.steep_limit = STEEPEST_TERRAIN;
-	struct tiles plan;
-	render_plan(&job, &plan);
-	if (job.mem_limit > 0 && plan.peak > job.mem_limit)
-		msg_warning("--mem-limit %.0f MiB is too small for tiles with a "
-		            "halo of %d px (b = %d): using about %.0f MiB",
-		            o->mem_limit / 1048576.0, plan.halo, job.shade.b,
-		            plan.peak / 1048576.0);
+	if (job.method->global) {
+		struct texture_run_plan tp;
+		if (texture_run_plan(&job, 1, &tp) < 0)
+			goto fail;
+		if (tp.limit > 0 && tp.bytes > tp.limit)
+			msg_warning("--mem-limit %.0f MiB is too small for texture "
+			            "shading of %d x %d in tiles of %d: using about "
+			            "%.0f MiB", o->mem_limit / 1048576.0, job.w, job.h,
+			            tp.t.tile, tp.bytes / 1048576.0);
+	} else {
+		struct tiles plan;
+		render_plan(&job, &plan);
+		if (job.mem_limit > 0 && plan.peak > job.mem_limit)
+			msg_warning("--mem-limit %.0f MiB is too small for tiles with "
+			            "a halo of %d px (b = %d): using about %.0f MiB",
+			            o->mem_limit / 1048576.0, plan.halo, job.shade.b,
+			            plan.peak / 1048576.0);
+	}
 	msg_set_quiet(o->quiet);
 	int rendered;
 	while ((rendered = render_to(&job, &sink, win, ow, oh, nbands, &ticks)) ==
@@ -627,6 +686,7 @@ done:
 	if (out)
 		output_abort(out);
 	free(sink.scratch);
+	free(gains);
 	free_names(&names);
 	colours_free(&colours);
 	spacing_free(sp);

@@ -63,6 +63,8 @@ static void defaults(struct options *o)
 	o->gamma = 2.2;
 	o->blend = COMPOSE_MULTIPLY;
 	o->tune_size = 1024;
+	o->detail = 2.0 / 3.0;
+	o->enhance = 2;
 }
 
 /* gdaldem's -combined, -multidirectional, -igor (or --variant) choose
@@ -162,6 +164,20 @@ static int check_combinations(const struct options *o)
 	if (o->has_focus && !shade_find(o->method)->multiscale) {
 		error_set("--focus: -m %s has no detail bands to fade; attention "
 		          "needs a multiscale method (exaggerated)", o->method);
+		return -1;
+	}
+	bool texture = shade_find(o->method)->global;
+	if (o->has_detail && !texture) {
+		error_set("--detail: applies only to -m texture");
+		return -1;
+	}
+	if (o->has_enhance && !texture) {
+		error_set("--enhance: applies only to -m texture");
+		return -1;
+	}
+	if (texture && o->colormap2d) {
+		error_set("--colormap2d: -m texture has no light; a 2D colour map "
+		          "needs two lights (use --colormap)");
 		return -1;
 	}
 	if (o->layers) {

@@ -33,6 +33,9 @@ struct options {
 	bool has_blend;
 	bool alpha, layers;
 	double principal;           /* --principal S; 0: off */
+	/* -m texture */
+	double detail, enhance;     /* alpha and E */
+	bool has_detail, has_enhance;
 	/* attention */
 	bool has_focus;
 	double focus[2];            /* map coordinates of the input CRS */

@@ -91,8 +91,8 @@ static int take_method(const struct opt_entry *e, const char *label,
 {
 	if (!shade_find(arg)) {
 		error_set("-m: unknown method '%s' (exaggerated, toon, cosine, "
-		          "lambert, multidirectional, combined, igor, curvature)",
-		          arg);
+		          "lambert, multidirectional, combined, igor, curvature, "
+		          "texture)", arg);
 		return -1;
 	}
 	o->method = arg;
@@ -328,7 +328,7 @@ static int take_focus(const struct opt_entry *e, const char *label,
 const struct opt_entry opt_table[] = {
 	{ "Shading", "-m, --method", "NAME",
 	  "exaggerated (default), toon, cosine, lambert, multidirectional, "
-	  "combined, igor or curvature",
+	  "combined, igor, curvature or texture",
 	  { "method" }, 'm',
 	  .take = take_method },
 	{ NULL, "-alg, --gradient-alg", "NAME",
@@ -383,6 +383,16 @@ const struct opt_entry opt_table[] = {
 	  "quarter of the smaller side)", { "focus-radius" }, 0,
 	  .take = take_positive, .at = OPT_AT(focus_radius),
 	  .hi = OPT_BIG },
+	{ NULL, "--detail", "ALPHA",
+	  "-m texture: the order of the fractional Laplacian, 0..2 "
+	  "(default 2/3); higher shows finer detail", { "detail" }, 0,
+	  .take = take_number, .at = OPT_AT(detail), .lo = 0, .hi = 2,
+	  .has = OPT_HAS(has_detail) },
+	{ NULL, "--enhance", "E",
+	  "-m texture: the tone's contrast, c = 1/2 + 1/2 tanh(t 2^(E/2 - 1)), "
+	  "-20..20 (default 2)", { "enhance" }, 0,
+	  .take = take_number, .at = OPT_AT(enhance), .lo = -20, .hi = 20,
+	  .has = OPT_HAS(has_enhance) },
 	{ "Colour", "--colormap", "NAME|FILE",
 	  "colour map of the shading: gray, gamma, gooch, or a gdaldem "
 	  "color-relief file of levels 0..1", { "colormap" }, 0,

@@ -18,6 +18,7 @@
 #include "plan.h"
 #include "prefetch.h"
 #include "render_parts.h"
+#include "texture_run.h"
 #include "timing.h"
 
 int render_planes(const struct render_job *job)
@@ -28,6 +29,8 @@ int render_planes(const struct render_job *job)
 int render_run(const struct render_job *job, render_sink sink, void *data,
                GDALProgressFunc progress, void *progress_data)
 {
+	if (job->method->global)
+		return texture_run(job, sink, data, progress, progress_data);
 	struct prefetch pf = { 0 };
 	struct render_job j = *job;
 	struct tiles t;

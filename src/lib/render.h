@@ -12,6 +12,7 @@
 #include "attention.h"
 #include "shade.h"
 #include "smooth.h"
+#include "texture.h"
 #include "tiles.h"
 
 /* Fills the W x H rectangle at (X0, Y0) of the raster with heights, NaN
@@ -92,6 +93,11 @@ struct render_job {
 	render_block_flush block_flush;   /* or NULL: the sink writes */
 	double band_bytes, tile_bytes;
 	int align_w, align_h;
+	/* A global method (texture shading, texture_run.h): its detail,
+	 * enhancement, spacing (dx, dy 0: the middle rows' of DX, DY), tone
+	 * (else plane 0 is t) and row gains; the render sets zscale (the z
+	 * factor), zmin and zmax (the whole raster's). */
+	struct texture_params texture;
 };
 
 /* Whether smoothed scale I (1 .. b) is needed: some term that uses n_I

@@ -8,7 +8,7 @@
 const struct shade_method *const shade_methods[] = {
 	&shade_exaggerated, &shade_toon, &shade_cosine, &shade_lambert,
 	&shade_multidirectional, &shade_combined, &shade_igor, &shade_curvature,
-	NULL,
+	&shade_texture, NULL,
 };
 
 const struct shade_method *shade_find(const char *name)

@@ -25,6 +25,10 @@ struct shade_method {
 	const char *name;
 	const char *summary;
 	bool multiscale;          /* needs the smoothed normals n_1..n_b */
+	/* Global: every pixel depends on the whole raster (texture shading,
+	 * texture.h), which texture_run() renders instead of the tiles of
+	 * render.c; it has none of the kernels below and no light. */
+	bool global;
 	/* Single-scale methods: c in [0,1] from the finest slopes. */
 	double (*pixel)(double zx, double zy, const struct shade_params *p);
 	/* Optionally the same for a row: OUT[x] = pixel(ZX[x], ZY[x]), NaN
@@ -56,7 +60,7 @@ struct shade_method {
 
 extern const struct shade_method shade_lambert, shade_cosine, shade_toon,
 	shade_exaggerated, shade_multidirectional, shade_combined, shade_igor,
-	shade_curvature;
+	shade_curvature, shade_texture;
 extern const struct shade_method *const shade_methods[];
 
 const struct shade_method *shade_find(const char *name);

@@ -165,3 +165,21 @@ void spacing_free(struct spacing *s)
 	free(s->fy);
 	free(s);
 }
+
+void spacing_middle(const struct spacing *s, const double gt[6],
+                    OGRSpatialReferenceH srs, double *dx, double *dy)
+{
+	int h = s->height, a = (h - 1) / 2, b = h / 2;
+	if (s->kind == SPACING_GEOGRAPHIC) {
+		double rad = OSRGetAngularUnits(srs, NULL);
+		double deg = rad > 0 ? rad * 180.0 / M_PI : 1.0;
+		double lat = (gt[3] + 0.5 * h * gt[5]) * deg;
+		spacing_geodesic_row(s->a, s->f, lat, fabs(gt[1]) * deg,
+		                     fabs(gt[5]) * deg, dx, dy);
+		if (!(*dx > 1e-6 * *dy))
+			*dx = 1e-6 * *dy;
+		return;
+	}
+	*dx = (s->dx[a] + s->dx[b]) / 2;
+	*dy = (s->dy[a] + s->dy[b]) / 2;
+}

@@ -78,4 +78,13 @@ void spacing_round(struct spacing *s);
 void spacing_geodesic_row(double a, double f, double lat, double dlon,
                           double dlat, double *dx, double *dy);
 
+/* The one spacing of an operator that cannot vary by row (texture
+ * shading, method.md section 9), for the raster of S with geotransform GT
+ * and CRS SRS: in degrees, section 1's at the latitude of the middle of
+ * the raster's extent (ymin + ymax) / 2; else the spacing of its middle,
+ * the middle row's (the mean of the two middle rows' for an even
+ * count). */
+void spacing_middle(const struct spacing *s, const double gt[6],
+                    OGRSpatialReferenceH srs, double *dx, double *dy);
+
 #endif

@@ -55,6 +55,7 @@ struct finish {
 	int tone;
 	float k2;                    /* 2^(E/2) = twice the tanh's factor */
 	double gain;
+	const float *row_gain;       /* or NULL */
 };
 
 /* The first pass of texture_render(): row I of zn, rounded to float. */
@@ -70,11 +71,16 @@ static void finish_row(void *arg, int i, const float *t)
 {
 	const struct finish *f = arg;
 	float *out = f->z + (size_t)i * f->stride;
-	if (f->tone)
+	if (f->row_gain) {
+		float g = f->row_gain[i];
+		for (int j = 0; j < f->w; j++)
+			out[j] = f->tone ? tone(t[j] * g, f->k2) : t[j] * g;
+	} else if (f->tone) {
 		for (int j = 0; j < f->w; j++)
 			out[j] = tone(t[j], f->k2);
-	else
+	} else {
 		memcpy(out, t, (size_t)f->w * sizeof *out);
+	}
 	if (f->hole) {
 		const unsigned char *hole = f->hole + (size_t)i * f->w;
 		for (int j = 0; j < f->w; j++)
@@ -112,7 +118,8 @@ int texture_render(float *z, int w, int h, size_t stride,
 	if (texture_operator_init(&op, w, h, p->alpha, p->dx, p->dy) < 0)
 		goto cleanup;
 	struct finish f = { z, stride, w, hole, p->tone,
-	                    (float)pow(2, p->enhance / 2), texture_gain(p) };
+	                    (float)pow(2, p->enhance / 2), texture_gain(p),
+	                    p->row_gain };
 	rc = texture_transform(z, stride, &op, source_row, 0, h, finish_row, &f);
 cleanup:
 	texture_operator_free(&op);

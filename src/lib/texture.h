@@ -48,6 +48,9 @@ struct texture_params {
 	double zscale;       /* metres per unit of z (units and -z): not 0 */
 	double zmin, zmax;   /* the whole raster's valid z (units of z) */
 	int tone;            /* deliver c instead of t */
+	/* Per raster row, a factor on t before the tone, or NULL for none
+	 * (a Mercator raster's scale, texture_run.h). */
+	const float *row_gain;
 };
 
 /* w(nu) of the formula (Brown's bicubic spline approximation). */
@@ -104,10 +107,17 @@ size_t texture_tiling_bytes(const struct texture_tiling *t, int threads);
  * MEM_LIMIT bytes (0: no limit) with the W x H floats of the grid;
  * 1: it does not, and *T is the tiling with the largest tiles that fit,
  * counting BAND_BYTES per pixel of a band of tiles (TILE rows of the
- * raster's width) that the caller holds for its output, 0 for none;
- * -1 (with error_set()): not even the smallest tiling fits. */
+ * raster's width) and TILE_BYTES per pixel of a tile that the caller
+ * holds for its output, 0 for none; -1 (with error_set()): not even the
+ * smallest tiling fits, and *T is that tiling (tiles of 256). */
 int texture_plan(int w, int h, int holes, int threads, double mem_limit,
-                 double band_bytes, struct texture_tiling *t);
+                 double band_bytes, double tile_bytes,
+                 struct texture_tiling *t);
+/* Its second half: 1 and the tiling with the largest tiles that fit (any
+ * with MEM_LIMIT 0: the largest), or -1 as texture_plan(). */
+int texture_plan_tiles(int w, int h, int holes, int threads,
+                       double mem_limit, double band_bytes,
+                       double tile_bytes, struct texture_tiling *t);
 
 /* The whole raster's share of a tiled render: its low frequencies (and
  * the coarse levels of its fill), from its rows read through READ in

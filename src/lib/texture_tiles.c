@@ -148,26 +148,38 @@ size_t texture_tiling_bytes(const struct texture_tiling *t, int threads)
 	return low + (pass > one ? pass : one);
 }
 
-int texture_plan(int w, int h, int holes, int threads, double mem_limit,
-                 double band_bytes, struct texture_tiling *t)
+int texture_plan_tiles(int w, int h, int holes, int threads,
+                       double mem_limit, double band_bytes,
+                       double tile_bytes, struct texture_tiling *t)
 {
-	double global = (double)w * h * sizeof(float) +
-	                (double)texture_render_bytes(w, h, holes, threads);
-	if (mem_limit <= 0 || global <= mem_limit)
-		return 0;
 	for (int tile = 8192; tile >= 256; tile /= 2) {
 		if (tile > w && tile > h && tile > 256)
 			continue;
 		if (texture_tiling_init(t, w, h, tile, HALO, holes) < 0)
 			return -1;
-		double band = (double)min_int(tile, h) * w * band_bytes;
-		if ((double)texture_tiling_bytes(t, threads) + band <= mem_limit)
+		double band = (double)min_int(tile, h) * w * band_bytes +
+		              (double)min_int(tile, h) * min_int(tile, w) *
+		              tile_bytes;
+		if (mem_limit <= 0 ||
+		    (double)texture_tiling_bytes(t, threads) + band <= mem_limit)
 			return 1;
 	}
 	error_set("texture shading of %d x %d needs more than %.0f MiB "
 	          "(tiles of 256 take %.0f MiB)", w, h, mem_limit / 1048576,
 	          (double)texture_tiling_bytes(t, threads) / 1048576);
 	return -1;
+}
+
+int texture_plan(int w, int h, int holes, int threads, double mem_limit,
+                 double band_bytes, double tile_bytes,
+                 struct texture_tiling *t)
+{
+	double global = (double)w * h * sizeof(float) +
+	                (double)texture_render_bytes(w, h, holes, threads);
+	if (mem_limit <= 0 || global <= mem_limit)
+		return 0;
+	return texture_plan_tiles(w, h, holes, threads, mem_limit, band_bytes,
+	                          tile_bytes, t);
 }
 
 void texture_tile_rects(const struct texture_tiling *t, int tx, int ty,
@@ -532,8 +544,11 @@ static void tile_sink(void *arg, int i, const float *row)
 	spline_row(&lo->t, lo->ck, &j->tile, y, mix, kl);
 	float *out = j->out + (size_t)(y - j->y0) * j->ostride;
 	const float *t = row + (j->x0 - j->bx);
+	float g = lo->p.row_gain ? lo->p.row_gain[y] : 1.0f;
 	for (int x = 0; x < j->tw; x++) {
 		float v = t[x] + kl[x];
+		if (lo->p.row_gain)
+			v *= g;
 		out[x] = lo->p.tone ? 1.0f / (1.0f + expf(-lo->k2 * v)) : v;
 	}
 	if (j->hole) {
