@@ -4,13 +4,17 @@ tests_rastercmp_SOURCES = tests/rastercmp.c
 tests_rastercmp_LDADD = $(GDAL_LIBS) -lm
 tests_ref_exaggerated_SOURCES = tests/ref_exaggerated.c
 tests_ref_exaggerated_LDADD = $(GDAL_LIBS) $(PROJ_LIBS) -lm
+check_PROGRAMS += tests/texture_ref
+tests_texture_ref_SOURCES = tests/texture_ref.c tests/ref_texture.c \
+	tests/ref_texture.h
+tests_texture_ref_LDADD = $(GDAL_LIBS) $(PROJ_LIBS) -lm
 
 CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_reference.sh tests/cli_explain.sh tests/cli_options.sh \
 	tests/cli_tiles.sh tests/cli_pipes.sh tests/cli_hard.sh tests/cli_accuracy.sh \
 	tests/cli_colour.sh tests/cli_peers.sh tests/cli_extensions.sh \
 	tests/cli_curvature.sh tests/cli_tune.sh tests/cli_threaded.sh \
-	tests/cli_ground.sh tests/cli_gdaldem.sh
+	tests/cli_ground.sh tests/cli_gdaldem.sh tests/cli_texture.sh
 TESTS += $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/lib.sh tests/tune_compare.py
 check_DATA = samples/radial-hill.tif

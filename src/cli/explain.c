@@ -5,6 +5,7 @@
 
 #include "explain.h"
 #include "plan.h"
+#include "texture_run.h"
 
 static void spacing_range(const struct spacing *sp, const double *v,
                           double *lo, double *hi)
@@ -112,6 +113,132 @@ static const char *heights_how(const struct spacing *sp, const char *unit,
 	return buf;
 }
 
+/* The colour map, the tint and the output's bands. */
+static void explain_colour(const struct options *o, const struct compose *k,
+                           const struct output_band *bands, int nbands)
+{
+	if (k->map2d)
+		printf("           colour: 2D map %s of (c, c')\n", o->colormap2d);
+	else if (k->map)
+		printf("           colour: map %s of c\n", o->colormap);
+	if (k->tint)
+		printf("           tint: %s by height, blended by %s\n", o->tint,
+		       k->blend == COMPOSE_SOFT ? "soft light" : "multiply");
+	printf("bands      ");
+	for (int i = 0; i < nbands; i++)
+		printf("%s%s", i ? " " : "", bands[i].name);
+	printf("\n");
+}
+
+static void explain_window(const struct render_job *job)
+{
+	int ww = job->ww ? job->ww : job->w, wh = job->ww ? job->wh : job->h;
+	if (ww != job->w || wh != job->h)
+		printf("window     %d %d %d %d (pixels of the input)\n", job->wx0,
+		       job->wy0, ww, wh);
+}
+
+static void explain_file(const struct options *o)
+{
+	if (o->output)
+		printf("output     %s: %s, %s\n", o->output, o->format,
+		       GDALGetDataTypeName(output_is_exr(o->format) ? GDT_Float32
+		                                                    : o->type));
+}
+
+/* What a global method's run ends with: colour, bands, window, file. */
+static void explain_output(const struct options *o,
+                           const struct render_job *job,
+                           const struct compose *k,
+                           const struct output_band *bands, int nbands)
+{
+	explain_colour(o, k, bands, nbands);
+	explain_window(job);
+	explain_file(o);
+}
+
+/* -m texture: the operator, its spacing, and the passes of the plan. */
+static void explain_texture(const struct options *o, const struct dem *d,
+                            const struct spacing *sp,
+                            const struct render_job *job)
+{
+	const struct texture_params *p = &job->texture;
+	const char *u = sp->kind == SPACING_SCALE || sp->kind == SPACING_NONE
+	                    ? "height units" : "m";
+	printf("texture    detail alpha = %g, enhance E = %g: t = the fractional "
+	       "Laplacian of order alpha of zn = z (2 / (zmax - zmin))^(1 - "
+	       "alpha) 2^(-alpha), c = 1/2 + 1/2 tanh(t 2^(E/2 - 1))\n",
+	       p->alpha, p->enhance);
+	printf("           plane 0: %s\n", p->tone
+	       ? "c (the tone, section 6's encoding)"
+	       : "t itself (Float32: Brown's texture output)");
+	printf("           one spacing for every row, dx = %.6g %s, dy = %.6g "
+	       "%s (%s)\n", p->dx, u, p->dy, u,
+	       sp->kind == SPACING_GEOGRAPHIC
+	       ? "geodesic at the latitude of the middle of the extent"
+	       : "the middle of the raster");
+	if (p->row_gain)
+		printf("           rows scaled on the ground: t of row r times "
+		       "(dx_mid / dx_r)^alpha, %.6g to %.6g\n", p->row_gain[0],
+		       p->row_gain[sp->height - 1]);
+	struct texture_run_plan with, without;
+	if (texture_run_plan(job, 1, &with) < 0 ||
+	    texture_run_plan(job, 0, &without) < 0) {
+		printf("texture    no plan: %s\n", error_message());
+		return;
+	}
+	const struct texture_run_plan *pl = &with;
+	if (with.tiled && !without.tiled) {
+		printf("texture    the exact global transform if the scan finds no "
+		       "holes (%.1f MiB), else tiles:\n", without.bytes / 1048576.0);
+	}
+	double mib = 1048576.0;
+	if (!pl->tiled) {
+		printf("texture    the exact global transform of the whole %d x %d "
+		       "raster in memory\n", job->w, job->h);
+		printf("passes     read the whole raster (%.1f MiB of floats): its "
+		       "range and holes\n", 4.0 * job->w * job->h / mib);
+		printf("           fill the holes, if any: biharmonic, a pyramid of "
+		       "%d sweeps a level\n", TEXTURE_FILL_SWEEPS);
+		printf("           the transform: rows and columns DCT-II, the "
+		       "weights, columns and rows DCT-III (FFTW, in double)\n");
+		printf("           %s, the window's pixels out\n",
+		       p->tone ? "the tone" : "t");
+	} else {
+		const struct texture_tiling *t = &pl->t;
+		int x0 = job->ww ? job->wx0 : 0, y0 = job->ww ? job->wy0 : 0;
+		int ww = job->ww ? job->ww : job->w, wh = job->ww ? job->wh : job->h;
+		int n = ((x0 + ww - 1) / t->tile - x0 / t->tile + 1) *
+		        ((y0 + wh - 1) / t->tile - y0 / t->tile + 1);
+		printf("texture    tiles of %d x %d (%d x %d over the raster, %d "
+		       "meet the window), halo %d px: the whole raster's low "
+		       "frequencies and each tile's own transform\n", t->tile,
+		       t->tile, t->tx, t->ty, n, t->halo);
+		printf("passes     scan the whole raster in strips: its range and "
+		       "holes\n");
+		if (d->has_nodata || d->type == GDT_Float32 || d->type == GDT_Float64)
+			printf("           if it has holes: the fill's coarse levels "
+			       "(cells of %d px), one more read\n",
+			       1 << TEXTURE_FILL_LEVEL);
+		printf("           the low pass: DCT coefficients %d x %d of the "
+		       "whole raster (wavelengths above %d px) from its rows, as "
+		       "splines on %d x %d nodes\n", t->kc, t->kr, t->halo / 2,
+		       t->nc, t->nr);
+		printf("           %d tiles: each read with its halo%s, "
+		       "transformed less the low frequencies, which are added "
+		       "back; %s out\n", n,
+		       t->holes ? " and the fill's margin" : "",
+		       p->tone ? "the tone" : "t");
+	}
+	printf("memory     about %.1f MiB for the texture (--mem-limit %.0f MiB: "
+	       "%.1f MiB for the render, at most %d threads' buffers) and %.1f "
+	       "MiB of GDAL block cache\n", pl->bytes / mib,
+	       o->mem_limit / mib, pl->limit / mib, TEXTURE_RUN_THREADS,
+	       opt_render_cache(o->mem_limit) / mib);
+	if (pl->limit > 0 && pl->bytes > pl->limit)
+		printf("           (more than the limit: the smallest tiles)\n");
+}
+
 void explain_print(const struct options *o, const struct dem *d,
                    const struct spacing *sp, const struct render_job *job,
                    bool scales_from_size, const struct compose *k,
@@ -133,6 +260,11 @@ void explain_print(const struct options *o, const struct dem *d,
 	printf("           times z factor %g\n", o->zfactor);
 	const double *l = job->shade.l;
 	printf("method     %s: %s\n", job->method->name, job->method->summary);
+	if (job->method->global) {
+		explain_texture(o, d, sp, job);
+		explain_output(o, job, k, bands, nbands);
+		return;
+	}
 	if (job->method->curved)
 		printf("gain       a = %g (the light is not used)\n", job->shade.a);
 	else
@@ -218,31 +350,15 @@ void explain_print(const struct options *o, const struct dem *d,
 			printf(" %.6g", a.R[i]);
 		printf(", band %d kept\n", job->shade.b - 1);
 	}
-	if (k->map2d)
-		printf("           colour: 2D map %s of (c, c')\n", o->colormap2d);
-	else if (k->map)
-		printf("           colour: map %s of c\n", o->colormap);
-	if (k->tint)
-		printf("           tint: %s by height, blended by %s\n", o->tint,
-		       k->blend == COMPOSE_SOFT ? "soft light" : "multiply");
-	printf("bands      ");
-	for (int i = 0; i < nbands; i++)
-		printf("%s%s", i ? " " : "", bands[i].name);
-	printf("\n");
+	explain_colour(o, k, bands, nbands);
 	struct tiles t;
 	render_plan(job, &t);
-	int ww = job->ww ? job->ww : job->w, wh = job->ww ? job->wh : job->h;
-	if (ww != job->w || wh != job->h)
-		printf("window     %d %d %d %d (pixels of the input)\n", job->wx0,
-		       job->wy0, ww, wh);
+	explain_window(job);
 	printf("tiles      %d x %d of %d x %d, halo %d px, regions %d x %d\n",
 	       t.nx, t.ny, t.tw, t.th, t.halo, t.rw, t.rh);
 	printf("memory     about %.1f MiB for tiles and %.1f MiB of GDAL block "
 	       "cache (--mem-limit %.0f MiB)\n", t.peak / (1024.0 * 1024.0),
 	       opt_render_cache(o->mem_limit) / (1024.0 * 1024.0),
 	       o->mem_limit / (1024.0 * 1024.0));
-	if (o->output)
-		printf("output     %s: %s, %s\n", o->output, o->format,
-		       GDALGetDataTypeName(output_is_exr(o->format) ? GDT_Float32
-		                                                    : o->type));
+	explain_file(o);
 }

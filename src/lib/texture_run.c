@@ -84,55 +84,78 @@ static void pass_begin(struct run *r, double p0, double p1, double rows)
 	r->done = 0;
 }
 
-/* The blocks the exact transform's window is delivered in: the output's
- * own blocks, else bands of BLOCK_ROWS rows in blocks of at most
- * BLOCK_COLS. */
-static void block_size(const struct render_job *job, int ww, int *bw,
+/* Whether the job's output takes any block as it comes (a tiled one),
+ * which it is then given in pieces of at most PIECE x PIECE pixels, on
+ * its own blocks' edges; else whole bands of rows, in pieces of at most
+ * BLOCK_COLS across. */
+static bool direct(const struct render_job *job)
+{
+	return job->block_sink && job->align_w > 0 && job->align_h > 0;
+}
+
+#define PIECE 256
+/* What a piece for a tiled output holds at most, per pixel: two planes
+ * (c and the heights of a tint), the composed RGBA and its encoding in
+ * UInt16 (render.h's tile_bytes). */
+#define PIECE_BYTES (4.0 * 2 + 4.0 * 4 + 2.0 * 4)
+
+/* The pieces of the window that a block sink takes: a tiled output's
+ * blocks (cut to PIECE), else bands of BLOCK_ROWS rows in pieces of at
+ * most BLOCK_COLS. */
+static void piece_size(const struct render_job *job, int ww, int *bw,
                        int *bh)
 {
-	bool aligned = job->block_sink && job->align_w > 0 && job->align_h > 0;
-	*bw = aligned ? job->align_w : min_int(ww, BLOCK_COLS);
-	*bh = aligned ? job->align_h : BLOCK_ROWS;
+	*bw = direct(job) ? min_int(job->align_w, PIECE) : min_int(ww, BLOCK_COLS);
+	*bh = direct(job) ? min_int(job->align_h, PIECE) : BLOCK_ROWS;
 }
 
 int texture_run_plan(const struct render_job *job, int holes,
                      struct texture_run_plan *p)
 {
-	int wx, wy, ww, wh, bw, bh;
+	int wx, wy, ww, wh;
 	render_window(job, &wx, &wy, &ww, &wh);
 	struct planes pl = render_planes_of(job);
 	memset(p, 0, sizeof *p);
 	p->holes = holes;
 	p->limit = job->mem_limit;
+	/* What the delivery holds besides the tiles: for a tiled output, a
+	 * piece, the same for any bands and colours, so that the plan (and
+	 * the pixels) do not change with them; for an output of rows, its
+	 * band of them (BAND per pixel across the raster, over a band of
+	 * ROWS) and the pieces that make it up (PIECE_PX per pixel of a
+	 * tile); for the row sink (-outsize), a band of float planes. */
+	double reserve = 0, band = 0, piece_px = 0;
+	int rows = BLOCK_ROWS;
+	if (direct(job)) {
+		reserve = (double)PIECE * PIECE * PIECE_BYTES;
+	} else if (job->block_sink) {
+		band = job->band_bytes;
+		piece_px = 4.0 * pl.n + job->tile_bytes;
+	} else {
+		band = 4.0 * pl.n;
+		rows = 1;
+	}
+	double limit = p->limit > 0 ? fmax(1, p->limit - reserve) : 0;
 	/* The exact transform: the grid, the transform's buffers and one
-	 * delivered block (its planes, and what the sink holds of it and of
-	 * its band); or a row of planes for the row sink. */
-	block_size(job, ww, &bw, &bh);
-	double deliver = job->block_sink
-	               ? (double)bw * bh * (4.0 * pl.n + job->tile_bytes) +
-	                 (double)bh * ww * job->band_bytes
-	               : 4.0 * pl.n * ww;
-	double global = 4.0 * job->w * job->h + deliver +
+	 * band of the delivery. */
+	double global = 4.0 * job->w * job->h + reserve +
+	                (double)rows * job->w * band +
+	                (double)rows * min_int(ww, BLOCK_COLS) * piece_px +
 	                (double)texture_render_bytes(job->w, job->h, holes,
 	                                             TEXTURE_RUN_THREADS);
 	if (p->limit <= 0 || global <= p->limit) {
 		p->bytes = global;
 		return 0;
 	}
-	/* Tiles: a band of them for the row sink (every plane), or each tile
-	 * as it is made for the block sink (its planes besides the first,
-	 * which texture_tiling_bytes() counts, and what the sink holds). */
-	double band = job->block_sink ? job->band_bytes : 4.0 * pl.n;
-	double tile = 4.0 * (pl.n - 1) + (job->block_sink ? job->tile_bytes : 0);
 	p->tiled = 1;
 	if (texture_plan_tiles(job->w, job->h, holes, TEXTURE_RUN_THREADS,
-	                       p->limit, band, tile, &p->t) < 0 &&
+	                       limit, band, piece_px, &p->t) < 0 &&
 	    p->t.tile <= 0)
 		return -1;
-	double rows = min_int(p->t.tile, job->h);
+	double trows = min_int(p->t.tile, job->h);
 	p->bytes = (double)texture_tiling_bytes(&p->t, TEXTURE_RUN_THREADS) +
-	           rows * job->w * band +
-	           rows * min_int(p->t.tile, job->w) * tile;
+	           reserve + trows * job->w * band +
+	           trows * min_int(p->t.tile, job->w) * piece_px;
 	return 0;
 }
 
@@ -184,6 +207,58 @@ static int put_block(const struct run *r, void *data, int x, int y, int w,
 	return rc;
 }
 
+/* Where the delivery's pieces are made: PLANES x CAP floats. */
+struct pieces {
+	float *buf;
+	size_t cap;
+};
+
+/* The part (X, Y, W, H) of the window, plane 0 at C (rows STRIDE apart),
+ * to the block sink in pieces (piece_size()): a tiled output's blocks,
+ * else bands of BAND rows cut across; the other planes made beside. */
+static int deliver_part(const struct run *r, void *data, struct pieces *pc,
+                        const float *c, size_t stride, int x, int y, int w,
+                        int h, int band)
+{
+	const struct render_job *j = r->job;
+	int bw, bh;
+	piece_size(j, r->ww, &bw, &bh);
+	if (!direct(j))
+		bh = band;
+	for (int py = y - (direct(j) ? y % bh : 0); py < y + h; py += bh) {
+		int y0 = max_int(py, y), y1 = min_int(py + bh, y + h);
+		for (int px = x - (direct(j) ? x % bw : 0); px < x + w; px += bw) {
+			int x0 = max_int(px, x), x1 = min_int(px + bw, x + w);
+			const float *p = c + (size_t)(y0 - y) * stride + (x0 - x);
+			size_t ps = stride, plane = 0;
+			if (r->pl.n > 1) {
+				size_t n = (size_t)(x1 - x0) * (y1 - y0);
+				if (n * r->pl.n > pc->cap) {
+					mem_release(pc->buf);
+					pc->cap = 0;
+					if (!(pc->buf = mem_alloc(sizeof(float) * n * r->pl.n)))
+						return -1;
+					pc->cap = n * r->pl.n;
+				}
+				for (int i = 0; i < y1 - y0; i++)
+					memcpy(pc->buf + (size_t)i * (x1 - x0),
+					       p + (size_t)i * stride,
+					       sizeof(float) * (size_t)(x1 - x0));
+				p = pc->buf;
+				ps = (size_t)(x1 - x0);
+				plane = n;
+				if (fill_planes(r, x0, y0, x1 - x0, y1 - y0, pc->buf, ps,
+				                plane) < 0)
+					return -1;
+			}
+			if (put_block(r, data, x0, y0, x1 - x0, y1 - y0, p, ps,
+			              plane) < 0)
+				return -1;
+		}
+	}
+	return 0;
+}
+
 /* The window's pixels of the whole raster's result G (rows W apart) to
  * the sinks, from GLOBAL_END to 1. */
 static int deliver_grid(const struct run *r, const float *g,
@@ -191,46 +266,42 @@ static int deliver_grid(const struct run *r, const float *g,
 {
 	const struct render_job *j = r->job;
 	size_t gw = (size_t)j->w;
-	int bw, bh, rc = -1;
-	block_size(j, r->ww, &bw, &bh);
-	if (!j->block_sink)
-		bw = r->ww, bh = 1;
-	size_t plane = (size_t)bw * bh;
-	float *buf = NULL;
-	if (r->pl.n > 1 && !(buf = mem_alloc(sizeof(float) * plane * r->pl.n)))
+	struct pieces pc = { NULL, 0 };
+	float *row = NULL;
+	int rc = -1;
+	if (!j->block_sink && r->pl.n > 1 &&
+	    !(row = mem_alloc(sizeof(float) * r->ww * r->pl.n)))
 		return -1;
-	for (int y = 0; y < r->wh; y += bh) {
-		int h = min_int(bh, r->wh - y);
-		for (int x = 0; x < r->ww; x += bw) {
-			int w = min_int(bw, r->ww - x);
-			const float *c = g + (size_t)(r->wy + y) * gw + r->wx + x;
-			size_t stride = gw;
-			if (buf) {
-				for (int i = 0; i < h; i++)
-					memcpy(buf + (size_t)i * bw, c + (size_t)i * gw,
-					       sizeof(float) * (size_t)w);
-				if (fill_planes(r, x, y, w, h, buf, (size_t)bw, plane) < 0)
+	for (int y = 0; y < r->wh; y += BLOCK_ROWS) {
+		int h = min_int(BLOCK_ROWS, r->wh - y);
+		const float *c = g + (size_t)(r->wy + y) * gw + r->wx;
+		if (j->block_sink) {
+			if (deliver_part(r, data, &pc, c, gw, 0, y, r->ww, h,
+			                 BLOCK_ROWS) < 0)
+				goto cleanup;
+		}
+		for (int i = 0; i < h && !j->block_sink; i++) {
+			const float *p = c + (size_t)i * gw;
+			if (row) {
+				memcpy(row, p, sizeof(float) * (size_t)r->ww);
+				if (fill_planes(r, 0, y + i, r->ww, 1, row, (size_t)r->ww,
+				                (size_t)r->ww) < 0)
 					goto cleanup;
-				c = buf;
-				stride = (size_t)bw;
+				p = row;
 			}
-			if (j->block_sink) {
-				if (put_block(r, data, x, y, w, h, c, stride, plane) < 0)
-					goto cleanup;
-			} else {
-				double t0 = timing_now();
-				int s = sink(data, y, c, plane);
-				timing_add(TIMING_WRITE, t0);
-				if (s < 0)
-					goto cleanup;
-			}
+			double t0 = timing_now();
+			int s = sink(data, y + i, p, (size_t)r->ww);
+			timing_add(TIMING_WRITE, t0);
+			if (s < 0)
+				goto cleanup;
 		}
 		if (report(r, GLOBAL_END + (1 - GLOBAL_END) * (y + h) / r->wh) < 0)
 			goto cleanup;
 	}
 	rc = 0;
 cleanup:
-	mem_release(buf);
+	mem_release(pc.buf);
+	mem_release(row);
 	return rc;
 }
 
@@ -313,9 +384,9 @@ static int scan(struct run *r, double *zmin, double *zmax, int *holes)
 }
 
 /* Tile (TX, TY) of tiling T: its read rectangle into Z, the heights of
- * its part of the window copied out first when a plane wants them
- * (into ZOUT, rows ZSTRIDE apart, from the part's first pixel), then t
- * or c into OUT (rows T->tile apart). */
+ * its part of the window copied out first when ZOUT is set (rows
+ * ZSTRIDE apart, from the part's first pixel), then t or c into OUT
+ * (rows T->tile apart). */
 static int one_tile(const struct run *r, const struct texture_low *lo,
                     const struct texture_tiling *t, int tx, int ty, float *z,
                     float *out, float *zout, size_t zstride)
@@ -355,14 +426,14 @@ static int run_tiles(struct run *r, const struct texture_params *p,
 	size_t tplane = (size_t)t->tile * t->tile;
 	size_t bplane = (size_t)r->ww * t->tile;
 	struct texture_low *lo = NULL;
+	struct pieces pc = { NULL, 0 };
 	float *z = NULL, *out = NULL, *band = NULL;
 	int rc = -1;
 	pass_begin(r, SCAN_END, LOW_END, (t->holes ? 2.0 : 1.0) * j->h);
 	if (!(lo = texture_low_new(t, p, pass_read, r)))
 		goto cleanup;
 	if (!(z = mem_alloc(sizeof(float) * side * sideh)) ||
-	    !(out = mem_alloc(sizeof(float) * tplane *
-	                      (j->block_sink ? r->pl.n : 1))) ||
+	    !(out = mem_alloc(sizeof(float) * tplane)) ||
 	    (!j->block_sink &&
 	     !(band = mem_alloc(sizeof(float) * bplane * r->pl.n))))
 		goto cleanup;
@@ -376,25 +447,15 @@ static int run_tiles(struct run *r, const struct texture_params *p,
 			                 min_int(j->w, r->wx + r->ww));
 			/* the part of the tile in the window: from OUT at (OX, OY) */
 			int ox = x0 - tx * t->tile, oy = y0 - ty * t->tile;
-			float *zout = NULL;
-			size_t zstride = 0;
-			if (r->pl.z >= 0) {
-				zout = j->block_sink
-				     ? out + r->pl.z * tplane + (size_t)oy * t->tile + ox
-				     : band + r->pl.z * bplane + (x0 - r->wx);
-				zstride = j->block_sink ? (size_t)t->tile : (size_t)r->ww;
-			}
-			if (one_tile(r, lo, t, tx, ty, z, out, zout, zstride) < 0)
+			float *zout = !j->block_sink && r->pl.z >= 0
+			            ? band + r->pl.z * bplane + (x0 - r->wx) : NULL;
+			if (one_tile(r, lo, t, tx, ty, z, out, zout, (size_t)r->ww) < 0)
 				goto cleanup;
 			const float *c = out + (size_t)oy * t->tile + ox;
 			if (j->block_sink) {
-				for (int l = 1; l < r->pl.lights; l++)
-					for (int i = 0; i < y1 - y0; i++)
-						memcpy(out + l * tplane + (size_t)(oy + i) * t->tile + ox,
-						       c + (size_t)i * t->tile,
-						       sizeof(float) * (size_t)(x1 - x0));
-				if (put_block(r, data, x0 - r->wx, y0 - r->wy, x1 - x0,
-				              y1 - y0, c, (size_t)t->tile, tplane) < 0)
+				if (deliver_part(r, data, &pc, c, (size_t)t->tile,
+				                 x0 - r->wx, y0 - r->wy, x1 - x0, y1 - y0,
+				                 y1 - y0) < 0)
 					goto cleanup;
 			} else {
 				for (int l = 0; l < r->pl.lights; l++)
@@ -419,6 +480,7 @@ static int run_tiles(struct run *r, const struct texture_params *p,
 	}
 	rc = 0;
 cleanup:
+	mem_release(pc.buf);
 	mem_release(band);
 	mem_release(out);
 	mem_release(z);
