@@ -24,8 +24,3 @@ tests_unit_team_LDADD = $(CORE_LIBS)
 tests_unit_texture_SOURCES = tests/unit_texture.c tests/ref_texture.c \
 	tests/ref_texture.h tests/unit.h
 tests_unit_texture_LDADD = $(CORE_LIBS)
-# Texture shading by the library alone, for tests/bench/texture (built by
-# make check, not run by it).
-check_PROGRAMS += tests/texture_bench
-tests_texture_bench_SOURCES = tests/texture_bench.c
-tests_texture_bench_LDADD = $(CORE_LIBS)
