@@ -5,7 +5,9 @@
  * (lat/lon rasters at the geodesic spacing of their middle latitude);
  * Brown's texture and texture_image themselves when $TEXTURE_BROWN names
  * the directory that holds them; the fill of the holes; the tiles
- * against the global transform; the same floats on 1 and 2 threads. */
+ * against the global transform; the same floats on 1 and 2 threads;
+ * texture_run(), the render of a job (windows, planes, sinks, the row
+ * gains of a raster spaced by row). */
 #include <errno.h>
 #include <geodesic.h>
 #include <math.h>
@@ -21,14 +23,17 @@
 
 #include "exshade.h"
 #include "ref_texture.h"
+#include "render.h"
+#include "shade.h"
 #include "texture.h"
 #include "texture_fill.h"
+#include "texture_run.h"
 #include "unit.h"
 
 /* Float32 output within this of the reference (and of Brown's). */
 #define T_TOL 1e-4
 
-struct grid {
+struct tgrid {
 	int w, h;
 	float *z;                 /* NaN for nodata */
 	double dx, dy;
@@ -37,7 +42,7 @@ struct grid {
 	char name[64];
 };
 
-static void grid_free(struct grid *g)
+static void grid_free(struct tgrid *g)
 {
 	free(g->z);
 	g->z = NULL;
@@ -56,17 +61,17 @@ static void range_of(const float *z, size_t n, double *zmin, double *zmax)
 		}
 }
 
-static struct texture_params params_of(const struct grid *g, double alpha,
+static struct texture_params params_of(const struct tgrid *g, double alpha,
                                        int tone)
 {
-	struct texture_params p = { alpha, 2, g->dx, g->dy, 1, 0, 0, tone };
+	struct texture_params p = { alpha, 2, g->dx, g->dy, 1, 0, 0, tone, NULL };
 	range_of(g->z, (size_t)g->w * g->h, &p.zmin, &p.zmax);
 	return p;
 }
 
 /* A deterministic terrain: two ridges systems and a random walk's
  * integral (a 1/f^2 spectrum, like real relief), SEED picking the walk. */
-static void synthetic(struct grid *g, int w, int h, unsigned seed)
+static void synthetic(struct tgrid *g, int w, int h, unsigned seed)
 {
 	memset(g, 0, sizeof *g);
 	g->w = w;
@@ -104,7 +109,7 @@ static void geodesic_spacing(double lat, double dlon, double dlat,
 }
 
 /* A real DEM of $SHARED_DATA, nodata as NaN; 0 when absent. */
-static int real_dem(struct grid *g, const char *file)
+static int real_dem(struct tgrid *g, const char *file)
 {
 	const char *dir = getenv("SHARED_DATA");
 	char path[4096];
@@ -151,7 +156,7 @@ static int real_dem(struct grid *g, const char *file)
 	return 1;
 }
 
-static int has_nan(const struct grid *g)
+static int has_nan(const struct tgrid *g)
 {
 	for (size_t i = 0; i < (size_t)g->w * g->h; i++)
 		if (isnan(g->z[i]))
@@ -160,7 +165,7 @@ static int has_nan(const struct grid *g)
 }
 
 /* The library's t (or c) of G. */
-static float *render(const struct grid *g, const struct texture_params *p)
+static float *render(const struct tgrid *g, const struct texture_params *p)
 {
 	size_t n = (size_t)g->w * g->h;
 	float *t = malloc(n * sizeof *t);
@@ -174,7 +179,7 @@ static float *render(const struct grid *g, const struct texture_params *p)
 }
 
 /* The reference's t of G (no NaN). */
-static double *reference(const struct grid *g, const struct texture_params *p)
+static double *reference(const struct tgrid *g, const struct texture_params *p)
 {
 	size_t n = (size_t)g->w * g->h;
 	double *z = malloc(n * sizeof *z), *t = malloc(n * sizeof *t);
@@ -196,7 +201,7 @@ static double *reference(const struct grid *g, const struct texture_params *p)
 
 /* Float within T_TOL and the tone within 1 Byte level (E = 2 and 5) of
  * the reference on every pixel; returns the largest |t - ref|. */
-static double against_reference(const struct grid *g, double alpha)
+static double against_reference(const struct tgrid *g, double alpha)
 {
 	struct texture_params p = params_of(g, alpha, 0);
 	size_t n = (size_t)g->w * g->h;
@@ -244,7 +249,7 @@ static void case_synthetic(void)
 	CASE_BEGIN();
 	double worst = 0;
 	for (size_t s = 0; s < sizeof sizes / sizeof *sizes; s++) {
-		struct grid g;
+		struct tgrid g;
 		synthetic(&g, sizes[s][0], sizes[s][1], (unsigned)s);
 		for (int sp = 0; sp < 2; sp++) {
 			g.dx = sp ? 23.7 : 30;       /* a lat/lon-like aspect */
@@ -266,7 +271,7 @@ static void case_synthetic(void)
 static void case_normalisation(void)
 {
 	CASE_BEGIN();
-	struct grid g;
+	struct tgrid g;
 	synthetic(&g, 50, 41, 7);
 	struct texture_params p = params_of(&g, 0, 0);
 	float *t = render(&g, &p);
@@ -281,7 +286,7 @@ static void case_normalisation(void)
 	}
 	CHECK(t && worst < 1e-5, "alpha 0: |t - (zn - mean)| %.3g", worst);
 	/* zscale: heights in feet with their unit are metres times 0.3048. */
-	struct grid m = g;
+	struct tgrid m = g;
 	m.z = malloc(n * sizeof *m.z);
 	for (size_t i = 0; i < n; i++)
 		m.z[i] = g.z[i] * 0.3048f;
@@ -332,7 +337,7 @@ static void case_rounding(void)
 	static const int sizes[][2] = { { 97, 643 }, { 256, 200 } };
 	double near = 0, far = 0;
 	for (size_t s = 0; s < sizeof sizes / sizeof *sizes; s++) {
-		struct grid g;
+		struct tgrid g;
 		synthetic(&g, sizes[s][0], sizes[s][1], (unsigned)s + 20);
 		size_t n = (size_t)g.w * g.h;
 		double *z = malloc(n * sizeof *z), *rs = malloc(n * sizeof *rs),
@@ -379,7 +384,7 @@ static void case_real(void)
 	int found = 0;
 	double worst = 0;
 	for (size_t f = 0; f < sizeof REAL / sizeof *REAL; f++) {
-		struct grid g;
+		struct tgrid g;
 		if (!real_dem(&g, REAL[f]))
 			continue;
 		found++;
@@ -404,7 +409,7 @@ static void case_real(void)
 }
 
 /* Brown's formats: .flt (float32, little-endian) with an ESRI .hdr. */
-static int write_flt(const char *stem, const struct grid *g)
+static int write_flt(const char *stem, const struct tgrid *g)
 {
 	char path[4200];
 	snprintf(path, sizeof path, "%s.hdr", stem);
@@ -450,7 +455,7 @@ static float *read_raster(const char *path, int w, int h)
 }
 
 /* Brown's texture and texture_image on G, against ours. */
-static void against_brown(const char *bin, const char *dir, struct grid *g,
+static void against_brown(const char *bin, const char *dir, struct tgrid *g,
                           double alpha, double *worst)
 {
 	char stem[4096], cmd[16384];
@@ -511,7 +516,7 @@ static void case_brown(void)
 		return;
 	}
 	double worst = 0;
-	struct grid g;
+	struct tgrid g;
 	synthetic(&g, 331, 643, 3);
 	double gt[6] = { 500000, 30, 0, 4000000, 0, -30 };
 	memcpy(g.gt, gt, sizeof gt);
@@ -538,7 +543,7 @@ static void case_brown(void)
 static void case_threads(void)
 {
 	CASE_BEGIN();
-	struct grid g;
+	struct tgrid g;
 	synthetic(&g, 509, 643, 11);
 	for (int i = 200; i < 230; i++)
 		for (int j = 100; j < 170; j++)
@@ -576,11 +581,11 @@ static int ring(const unsigned char *mask, int w, int h, int i, int j)
 /* The pixels next to a hole against the same DEM without it: the
  * largest Byte difference, with the raster's range of the DEM with the
  * hole for both. */
-static int hole_rim(const struct grid *g, int y0, int x0, int side,
+static int hole_rim(const struct tgrid *g, int y0, int x0, int side,
                     double alpha)
 {
 	size_t n = (size_t)g->w * g->h;
-	struct grid holed = *g;
+	struct tgrid holed = *g;
 	unsigned char *mask = calloc(n, 1);
 	holed.z = malloc(n * sizeof *holed.z);
 	memcpy(holed.z, g->z, n * sizeof *holed.z);
@@ -614,7 +619,7 @@ static int hole_rim(const struct grid *g, int y0, int x0, int side,
 static void case_holes(void)
 {
 	CASE_BEGIN();
-	struct grid g;
+	struct tgrid g;
 	synthetic(&g, 200, 180, 5);
 	int s3 = hole_rim(&g, 90, 100, 3, 2.0 / 3);
 	int s12 = hole_rim(&g, 60, 50, 12, 2.0 / 3);
@@ -658,7 +663,7 @@ static int read_mem(void *data, int x0, int y0, int w, int h, float *z,
 static void case_fill_regions(void)
 {
 	CASE_BEGIN();
-	struct grid g;
+	struct tgrid g;
 	synthetic(&g, 300, 260, 9);
 	size_t n = (size_t)g.w * g.h;
 	/* Holes of all sizes, one across region edges, one at the border. */
@@ -720,7 +725,7 @@ static void case_fill_regions(void)
 
 /* Tiles of T with halo H against the global transform: Byte levels of c
  * (E = 2 and 5). */
-static void tiled(const struct grid *g, int tile, int halo, double alpha,
+static void tiled(const struct tgrid *g, int tile, int halo, double alpha,
                   double enhance)
 {
 	size_t n = (size_t)g->w * g->h;
@@ -777,7 +782,7 @@ static void tiled(const struct grid *g, int tile, int halo, double alpha,
 static void case_tiles(void)
 {
 	CASE_BEGIN();
-	struct grid g;
+	struct tgrid g;
 	synthetic(&g, 700, 643, 13);
 	tiled(&g, 256, 64, 2.0 / 3, 2);
 	tiled(&g, 200, 100, 0.5, 5);
@@ -806,7 +811,7 @@ static void case_tiles(void)
 static void case_tiles_threads(void)
 {
 	CASE_BEGIN();
-	struct grid g;
+	struct tgrid g;
 	synthetic(&g, 300, 280, 17);
 	for (int i = 100; i < 140; i++)
 		for (int j = 90; j < 150; j++)
@@ -866,6 +871,182 @@ static void case_plan(void)
 	CASE_END("the plan: global when it fits, else the largest tiles that do");
 }
 
+
+/* texture_run() through render_run(): what its sinks receive. */
+struct collect {
+	int ww, wh, planes;
+	float *v;                  /* PLANES x WW x WH, NaN until delivered */
+	int puts, bad;             /* blocks taken, blocks out of order */
+	int band_y, band_h, next_x;
+};
+
+static int collect_row(void *data, int y, const float *c, size_t plane)
+{
+	struct collect *k = data;
+	for (int p = 0; p < k->planes; p++)
+		memcpy(k->v + ((size_t)p * k->wh + y) * k->ww, c + p * plane,
+		       sizeof(float) * (size_t)k->ww);
+	k->puts++;
+	return 0;
+}
+
+/* Blocks: left to right within a band of the same rows, bands in order,
+ * each pixel once. */
+static int collect_block(void *data, int x, int y, int w, int h,
+                         const float *c, size_t stride, size_t plane)
+{
+	struct collect *k = data;
+	if (k->puts == 0) {
+		k->band_y = y;
+		k->band_h = h;
+		k->bad += y != 0;
+	} else if (y != k->band_y) {
+		k->bad += k->next_x != k->ww || y != k->band_y + k->band_h;
+		k->band_y = y;
+		k->band_h = h;
+		k->next_x = 0;
+	}
+	k->bad += h != k->band_h || x != k->next_x;
+	k->next_x = x + w;
+	for (int p = 0; p < k->planes; p++)
+		for (int i = 0; i < h; i++)
+			for (int j = 0; j < w; j++) {
+				float *o = k->v + ((size_t)p * k->wh + y + i) * k->ww + x + j;
+				k->bad += !isnan(*o) && p == 0;
+				*o = c[p * plane + (size_t)i * stride + j];
+			}
+	k->puts++;
+	return 0;
+}
+
+/* A job of G's heights in memory for -m texture: rows spaced DX, DY,
+ * window (X0, Y0, W, H), t with a heights plane. */
+static void texture_job(const struct tgrid *g, const double *dx,
+                        const double *dy, const int win[4], double alpha,
+                        struct render_job *job)
+{
+	memset(job, 0, sizeof *job);
+	job->w = g->w;
+	job->h = g->h;
+	job->dx = dx;
+	job->dy = dy;
+	job->zfactor = 1;
+	job->method = &shade_texture;
+	job->z = g->z;
+	job->lights = 1;
+	job->heights = true;
+	job->wx0 = win[0];
+	job->wy0 = win[1];
+	job->ww = win[2];
+	job->wh = win[3];
+	job->texture.alpha = alpha;
+	job->texture.enhance = 2;
+}
+
+static struct collect run_job(const struct render_job *job, int blocks)
+{
+	struct collect k = { job->ww, job->wh, render_planes(job), NULL, 0, 0,
+	                     0, 0, 0 };
+	size_t n = (size_t)k.planes * k.ww * k.wh;
+	k.v = malloc(n * sizeof *k.v);
+	for (size_t i = 0; i < n; i++)
+		k.v[i] = NAN;
+	struct render_job j = *job;
+	if (blocks)
+		j.block_sink = collect_block;
+	if (render_run(&j, collect_row, &k, NULL, NULL) < 0) {
+		printf("# render_run: %s\n", error_message());
+		k.bad++;
+	}
+	k.bad += blocks && k.next_x != k.ww;
+	return k;
+}
+
+static void case_run(void)
+{
+	CASE_BEGIN();
+	struct tgrid g;
+	synthetic(&g, 301, 257, 4);
+	int h = g.h, win[4] = { 37, 50, 200, 150 };
+	double alpha = 0.8;
+	/* rows spaced as a Mercator raster from 40 to 60 N is: 30 m on the
+	 * ground at the equator, times cos(latitude) */
+	double *dx = malloc(sizeof *dx * h), *dy = malloc(sizeof *dy * h);
+	for (int r = 0; r < h; r++) {
+		double lat = (60 - 20.0 * (r + 0.5) / h) * M_PI / 180;
+		dx[r] = dy[r] = 30 * cos(lat);
+	}
+	double mid = (dx[(h - 1) / 2] + dx[h / 2]) / 2;
+	int failed;
+	float *gain = texture_run_row_gains(dx, h, mid, alpha, &failed);
+	CHECK(gain && !failed, "row gains");
+	CHECK(texture_run_row_gains(dy, 1, dy[0], alpha, &failed) == NULL &&
+	      !failed, "no gains for one spacing");
+	/* the reference: t of the whole raster at the middle's spacing, each
+	 * row times (dx_mid / dx_r)^alpha */
+	struct tgrid m = g;
+	m.dx = m.dy = mid;
+	struct texture_params p = params_of(&m, alpha, 0);
+	double *ref = reference(&m, &p);
+	struct render_job job;
+	texture_job(&g, dx, dy, win, alpha, &job);
+	job.texture.row_gain = gain;
+	double worst[3] = { 0, 0, 0 };
+	int zbad = 0;
+	struct collect k[3];
+	for (int mode = 0; mode < 3; mode++) {
+		/* the exact transform by rows, by blocks; tiles of 256 */
+		job.mem_limit = mode == 2 ? 65536 : 0;
+		k[mode] = run_job(&job, mode == 1);
+		CHECK(k[mode].bad == 0, "mode %d: %d blocks out of order", mode,
+		      k[mode].bad);
+		for (int y = 0; y < win[3]; y++)
+			for (int x = 0; x < win[2]; x++) {
+				size_t i = (size_t)(win[1] + y) * g.w + win[0] + x;
+				size_t o = (size_t)y * win[2] + x;
+				double e = fabs(k[mode].v[o] -
+				                ref[i] * pow(mid / dx[win[1] + y], alpha));
+				if (!(e <= worst[mode]))
+					worst[mode] = e;
+				zbad += k[mode].v[(size_t)win[2] * win[3] + o] != g.z[i];
+			}
+	}
+	printf("# 301 x 257 rows spaced 30 cos(lat), 40..60 N, window 200 x 150: "
+	       "|t - ref (dx_mid/dx_r)^alpha| %.3g (rows), %.3g (blocks), %.3g "
+	       "(tiles)\n", worst[0], worst[1], worst[2]);
+	CHECK(worst[0] <= T_TOL && worst[1] <= T_TOL, "exact: %g, %g", worst[0],
+	      worst[1]);
+	CHECK(worst[2] <= 2e-3, "tiles: %g", worst[2]);
+	CHECK(zbad == 0, "%d heights of the plane differ", zbad);
+	CHECK(memcmp(k[0].v, k[1].v, sizeof(float) * k[0].planes * win[2] *
+	             win[3]) == 0, "rows and blocks differ");
+	/* the tone, and a hole: NaN there, and nowhere else */
+	job.texture.tone = 1;
+	job.texture.row_gain = NULL;
+	job.mem_limit = 0;
+	g.z[(size_t)120 * g.w + 100] = NAN;
+	struct collect c = run_job(&job, 0);
+	int nan = 0, out = 0;
+	for (size_t i = 0; i < (size_t)win[2] * win[3]; i++) {
+		nan += isnan(c.v[i]);
+		out += !(c.v[i] >= 0 && c.v[i] <= 1) && !isnan(c.v[i]);
+	}
+	CHECK(nan == 1 && isnan(c.v[(size_t)(120 - win[1]) * win[2] + 100 -
+	                            win[0]]) && out == 0,
+	      "tone: %d NaN, %d out of [0, 1]", nan, out);
+	for (int i = 0; i < 3; i++)
+		free(k[i].v);
+	free(c.v);
+	free(ref);
+	free(gain);
+	free(dx);
+	free(dy);
+	grid_free(&g);
+	CASE_END("texture_run: a window of the exact transform by rows and by "
+	         "blocks and of tiles, the row gains of a raster spaced by row, "
+	         "the heights plane, the tone, a hole");
+}
+
 int main(void)
 {
 	GDALAllRegister();
@@ -881,5 +1062,6 @@ int main(void)
 	case_tiles();
 	case_tiles_threads();
 	case_plan();
+	case_run();
 	return unit_exit();
 }
