@@ -10,7 +10,7 @@
 SAME="$QGIS_PYTHON $SRCDIR/qgis/tests/samepixels.py"
 
 qp list > "$WORK/list" 2>&1
-for alg in shade colour2d tint; do
+for alg in shade colour2d tint texture; do
 	if grep -q "exshade:$alg" "$WORK/list"; then ok "qgis_process list: exshade:$alg"
 	else bad "qgis_process list: no exshade:$alg"; sed 's/^/    /' "$WORK/list"; fi
 done
@@ -23,6 +23,13 @@ for p in INPUT OUTPUT METHOD BAND AZIMUTH ALTITUDE ZFACTOR ALG SCALE EXAGGERATIO
 done
 if [ -z "$missing" ]; then ok "qgis_process help exshade:shade: every parameter"
 else bad "qgis_process help exshade:shade: missing$missing"; fi
+qp help exshade:texture > "$WORK/help" 2>&1
+missing=
+for p in INPUT OUTPUT DETAIL ENHANCE BAND ZFACTOR SCALE COLORMAP TINT OUTPUT_TYPE; do
+	grep -q "^$p:" "$WORK/help" || missing="$missing $p"
+done
+if [ -z "$missing" ]; then ok "qgis_process help exshade:texture: every parameter"
+else bad "qgis_process help exshade:texture: missing$missing"; fi
 
 # same NAME DEM ALG 'QGIS PARAMS' 'CLI OPTIONS' [EXT]: the plugin's output
 # equals the command's, bit for bit (every band, types, georeferencing).
@@ -51,6 +58,11 @@ same "sample, curvature (a left to exshade: 3)" "$S" shade "METHOD=curvature" "-
 same "sample, PNG output" "$S" shade "" "-of PNG" png
 same "sample, alpha, Float32" "$S" shade "ALPHA=true OUTPUT_TYPE=Float32" "-alpha -ot Float32"
 same "sample, gooch colour map" "$S" shade "COLORMAP=gooch" "--colormap gooch"
+same "sample, texture shading" "$S" texture "" "-m texture"
+same "sample, texture, detail 1, enhance 4, Float32" "$S" texture \
+	"DETAIL=1 ENHANCE=4 OUTPUT_TYPE=Float32" "-m texture --detail 1 --enhance 4 -ot Float32"
+same "sample, texture, explicit defaults pass nothing" "$S" texture \
+	"DETAIL=0.6666666666666666 ENHANCE=2 ZFACTOR=1 SCALE=0 BAND=1" "-m texture"
 same "sample, explicit defaults pass nothing" "$S" shade \
 	"METHOD=exaggerated AZIMUTH=315 ALTITUDE=45 ZFACTOR=1 SCALE=0 SCALES=0 POWER=-0.5 SIGMA=1 CONTRAST=1 SMOOTH=pyramid PRINCIPAL=0 OUTPUT_TYPE=Byte BAND=1 ALG=Horn" ""
 
@@ -90,6 +102,12 @@ if [ -d "$SHARED_DATA" ]; then
 		"-alpha -ot Float32 --smooth exact"
 	same "Luxembourg, two lights" "$LUX" colour2d "AZIMUTH=300 AZIMUTH2=30" "--colormap2d duotone -az 300 -az2 30"
 	same "Luxembourg, tint" "$LUX" tint "TINT=$WORK/tint.txt" "--tint $WORK/tint.txt"
+	same "n43, texture, detail 1.5, UInt16" "$N43" texture "DETAIL=1.5 OUTPUT_TYPE=UInt16" \
+		"-m texture --detail 1.5 -ot UInt16"
+	same "Luxembourg (nodata), texture, alpha, Float32" "$LUX" texture \
+		"ALPHA=true OUTPUT_TYPE=Float32" "-m texture -alpha -ot Float32"
+	same "Luxembourg, texture, tint" "$LUX" texture "TINT=$WORK/tint.txt ENHANCE=3" \
+		"-m texture --tint $WORK/tint.txt --enhance 3"
 else
 	echo "# $SHARED_DATA not found: the n43 and Luxembourg cases are not run"
 fi

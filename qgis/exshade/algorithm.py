@@ -2,9 +2,9 @@
 options table, the exshade command line made from the parameters (as
 QGIS's GdalAlgorithm.getConsoleCommands does for GDAL's tools), the run.
 
-Each algorithm (shade.py, colour2d.py, tint.py) only names itself and
-lists its options: OPTION_KEYS, and OVERRIDES for a default or a required
-parameter of its own.
+Each algorithm (shade.py, colour2d.py, tint.py, texture.py) only names
+itself and lists its options: OPTION_KEYS, OVERRIDES for a default or a
+required parameter of its own, and FIXED_ARGS for what it always passes.
 """
 
 import os
@@ -42,6 +42,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
     SUMMARY = ''
     OPTION_KEYS = []
     OVERRIDES = {}      # key -> {'default': ..., 'optional': bool}
+    FIXED_ARGS = []     # passed first, always (-m texture)
 
     def tr(self, text):
         return QCoreApplication.translate('exshade', text)
@@ -183,7 +184,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
         # a file given for a map replaces its name (--colormap2d)
         files = {o.flag for o, v in chosen if o.kind == 'file'}
         chosen = [(o, v) for o, v in chosen if o.kind == 'file' or o.flag not in files]
-        args, extra = [], []
+        args, extra = list(self.FIXED_ARGS), []
         for o, v in chosen:
             if o.kind == 'bool':
                 if v:

@@ -17,7 +17,7 @@ dialog, so its error message (and its limits) are the ones the user sees.
 # The lists of names, each in the order of the man page; the first is
 # exshade's default where there is one.
 METHODS = ('exaggerated', 'toon', 'cosine', 'lambert', 'multidirectional',
-           'combined', 'igor', 'curvature')
+           'combined', 'igor', 'curvature', 'texture')
 SMOOTHINGS = ('pyramid', 'exact')
 GRADIENTS = ('Horn', 'ZevenbergenThorne')
 OUTPUT_TYPES = ('Byte', 'UInt16', 'Float32')
@@ -55,8 +55,9 @@ class Option:
 OPTIONS = [
     Option('METHOD', '-m', 'enum', 'Shading method',
            'exaggerated (the default: soft-toon shading at many scales), '
-           'toon, cosine, lambert, multidirectional, combined, igor or '
-           'curvature. See Methods in exshade(1).',
+           'toon, cosine, lambert, multidirectional, combined, igor, '
+           'curvature or texture (Brown\'s texture shading, with its own '
+           'algorithm for its options). See Methods in exshade(1).',
            default='exaggerated', choices=METHODS),
     Option('BAND', '-b', 'band', 'Band number',
            'Input band, from 1 to the number of bands (default 1). Its data '
@@ -128,6 +129,15 @@ OPTIONS = [
            'gone (default: a quarter of the raster\'s smaller side); only '
            'with a focus point. 0 leaves it to exshade.', default=0, auto=0,
            advanced=True),
+    Option('DETAIL', '--detail', 'number', 'Detail alpha',
+           'The order alpha of the fractional Laplacian, 0..2 (default 2/3, '
+           'Brown\'s usual value): 0 gives the heights themselves, '
+           'normalised; the larger, the finer the detail that shows; 2 is '
+           'the Laplacian.', default=2.0 / 3),
+    Option('ENHANCE', '--enhance', 'number', 'Enhance E (the tone\'s contrast)',
+           'The tone\'s contrast E, -20..20 (default 2; typically -4 to '
+           '10): c = 1/2 + 1/2 tanh(t 2^(E/2 - 1)). It does not change t, '
+           'the Float32 output.', default=2),
     Option('COLORMAP', '--colormap', 'enum', 'Colour map of the shading',
            '1D colour map of the shading c: gray, gamma or gooch (not set: '
            'the plain grey levels). See Colour, two lights and tints.',
@@ -178,6 +188,8 @@ SHADING = ['METHOD', 'BAND', 'AZIMUTH', 'ALTITUDE', 'ZFACTOR', 'ALG', 'SCALE',
            'EXAGGERATION', 'SCALES', 'POWER', 'SIGMA', 'CONTRAST', 'SMOOTH',
            'PRINCIPAL', 'FOCUS', 'FOCUS_RADIUS']
 OUTPUT = ['ALPHA', 'OUTPUT_TYPE', 'CREATION_OPTIONS', 'EXTRA']
+# Texture shading's: no light, no slopes, no scales.
+TEXTURE = ['DETAIL', 'ENHANCE', 'BAND', 'ZFACTOR', 'SCALE']
 
 
 def is_default(option, value):

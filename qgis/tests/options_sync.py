@@ -60,6 +60,9 @@ for o in opts.OPTIONS:
                '{} {}: names {} = --help\'s {}'.format(o.key, o.flag, list(o.choices), got))
     m = re.search(r'\(default:? ([^;),]+)', desc)
     stated = m.group(1).strip() if m else None
+    f = re.fullmatch(r'(\d+)/(\d+)', stated or '')
+    if f:                           # "2/3": the number it stands for
+        stated = opts.number_text(int(f.group(1)) / int(f.group(2)))
     if o.default not in (None, False) and o.auto is None:
         want = o.default if isinstance(o.default, str) else opts.number_text(o.default)
         if o.choices:               # "name (default)" in the list
