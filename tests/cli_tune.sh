@@ -23,7 +23,7 @@ unset CLI_FRAG
 
 # ---- errors (no browser needed) ----
 DEM=$SAMPLES/radial-hill.tif
-expect_error "--tune -m igor" 2 'tune.*exaggerated, toon, cosine or lambert' -- \
+expect_error "--tune -m igor" 2 'tune.*exaggerated, toon, cosine, lambert or texture' -- \
 	--tune -m igor "$DEM" "$WORK/p.html"
 expect_error "--tune-size without --tune" 2 'tune-size: applies only with --tune' -- \
 	--tune-size 300 "$DEM" "$WORK/p.tif"
@@ -74,7 +74,7 @@ cli_args() {
 		az) echo "-az $v" ;; alt) echo "-alt $v" ;; a) echo "-a $v" ;;
 		p) echo "-p $v" ;; contrast) echo "--contrast $v" ;; b) echo "-n $v" ;;
 		z) echo "-z $v" ;; method) echo "-m $v" ;; az2) echo "-az2 $v" ;;
-		gamma) echo "--gamma $v" ;;
+		gamma) echo "--gamma $v" ;; enhance) echo "--enhance $v" ;;
 		colormap) case $v in
 			duotone) echo "--colormap2d duotone" ;;
 			*) echo "--colormap $v" ;;
@@ -175,6 +175,27 @@ grep -q '"mode":"whole","width":95,"height":90' "$WORK/whole.html" &&
 	ok "a DEM within --tune-size is shown whole" || bad "whole page: $(grep -o '"mode":"[a-z]*","width":[0-9]*,"height":[0-9]*' "$WORK/whole.html")"
 compare whole "$WORK/whole.html" "method=toon" "$LUX"
 
+# Texture shading: the page holds t (at its --detail, fixed) and shades
+# its tone live, --enhance and the z factor moving; a window of a DEM in
+# degrees, one with holes, the whole DEM averaged down.
+WIN="-srcwin 60 50 280 230"
+check "texture page for a window of $(basename "$JACK")" "$EXSHADE" -q --tune -m texture --detail 0.9 $WIN "$JACK" "$WORK/tex.html"
+CLI_EXTRA="-m texture --detail 0.9"
+for frag in "" "enhance=5" "enhance=-2.5" "z=2.5" "colormap=gooch" \
+	"colormap=gamma&gamma=1.8&enhance=7&z=0.5"; do
+	compare "texture, jacksboro" "$WORK/tex.html" "$frag" "$JACK" $WIN
+done
+check "texture page for Luxembourg (holes)" "$EXSHADE" -q --tune -m texture "$LUX" "$WORK/luxtex.html"
+CLI_EXTRA="-m texture"
+compare "texture, Luxembourg" "$WORK/luxtex.html" "enhance=3" "$LUX"
+check "texture page averaged" "$EXSHADE" -q --tune -m texture --tune-size 200 "$FORT" "$WORK/forttex.html"
+compare "texture, averaged" "$WORK/forttex.html" "enhance=4" "$WORK/fort-avg.tif"
+CLI_EXTRA=
+grep -q '"texture":true' "$WORK/tex.html" && ! grep -q 'id="n0"' "$WORK/tex.html" &&
+	ok "a texture page holds t, no normals" || bad "texture page: no t, or normals"
+expect_error "--tune -m texture --colormap2d" 2 'colormap2d: -m texture has no light' -- \
+	--tune -m texture --colormap2d duotone "$JACK" "$WORK/p.html"
+
 # A bad fragment value: the setting keeps its default and the page says
 # why (the picture is the default render).  Opened by itself, as
 # chromium --dump-dom 'file:///..#...&result'.
@@ -233,6 +254,43 @@ sys.exit(0 if ok else 1)' "$want" "$frag"; then
 probe "readout at 100,80" "b=6&z=2&a=40" 100 80
 probe "readout at 7,200, duotone" "colormap=duotone&az2=120&alt=30" 7 200
 probe "readout at 279,0, lambert" "method=lambert&az=200&alt=35" 279 0
+# The texture page's readout: c and t against the CLI's Float32 t (at
+# the fragment's z) and its tone.
+tprobe() {
+	local frag=$1 x=$2 y=$3 text want
+	profile=$(mktemp -d "$WORK/chromium.XXXXXX")
+	text=$("$CHROMIUM" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+		--disable-background-networking --disable-component-update --disable-sync \
+		--use-angle=swiftshader --enable-unsafe-swiftshader --user-data-dir="$profile" \
+		--virtual-time-budget=600000 --dump-dom "file://$WORK/tex.html#$frag&probe=$x,$y" 2> /dev/null |
+		sed -n 's/.*<div id="readout"[^>]*>\([^<]*\)<.*/\1/p')
+	rm -rf "$profile"
+	# shellcheck disable=SC2046
+	"$EXSHADE" -q -ot Float32 -m texture --detail 0.9 $(cli_args "$frag") -srcwin 60 50 280 230 "$JACK" "$WORK/tprobe.tif" ||
+		{ bad "texture readout: the CLI render failed"; return; }
+	want=$("$PYTHON" - "$WORK/tprobe.tif" "$x" "$y" <<'PY'
+import sys
+from osgeo import gdal
+x, y = int(sys.argv[2]), int(sys.argv[3])
+print(float(gdal.Open(sys.argv[1]).ReadAsArray(x, y, 1, 1)[0, 0]))
+PY
+)
+	if echo "$text" | "$PYTHON" -c '
+import math, re, sys
+t, frag = float(sys.argv[1]), sys.argv[2]
+m = re.search(r"enhance=([-0-9.]+)", frag)
+e = float(m.group(1)) if m else 2.0
+c = 1 / (1 + math.exp(-2 ** (e / 2) * t))
+m = re.search(r"c = ([0-9.]+), t = (\S+),", sys.stdin.read())
+sys.exit(0 if m and abs(float(m.group(1)) - c) <= 0.0006 and
+         abs(float(m.group(2)) - t) <= 1e-4 * max(1, abs(t)) else 1)' "$want" "$frag"; then
+		ok "texture readout '$text' (CLI: t = $want)"
+	else
+		bad "texture readout '$text', CLI: t = $want"
+	fi
+}
+tprobe "enhance=5" 100 80
+tprobe "z=3&enhance=-1" 7 200
 
 # The file name is escaped in the HTML and in the script's data.
 NAME='x<script>alert(1)<!--&"q'"'"'.tif'

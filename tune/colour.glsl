@@ -3,7 +3,8 @@
 // writes (method.md sections 6 and 7; src/output.c, src/colormap.c,
 // src/colormap2d.c): grey maps as 1 + round(254 v), colour maps as
 // round(255 v) per component; nodata transparent.  With RAW, one pixel
-// (ORIGIN) as the floats (c, c', 1, 0), for the readout under the cursor.
+// (ORIGIN) as the floats (c, c', 1, 0), for the readout under the cursor
+// (for texture shading, (c, t, 1, 0)).
 
 uniform int colormap;             // 0 gray, 1 gamma, 2 gooch, 3 duotone
 uniform float gamma;
@@ -20,6 +21,14 @@ void main()
 {
 	ivec2 p = raw ? origin
 	              : ivec2(int(gl_FragCoord.x), rows - 1 - int(gl_FragCoord.y));
+#if METHOD == 4
+	float tv = texture_t(p);
+	if (tv > 1e29) {                                  // nodata
+		colour = vec4(0.0);
+		return;
+	}
+	float c = shade_texture(tv), c2 = tv;             // c' holds t (readout)
+#else
 	uvec4 t = texel(p, 0);
 	if ((t.x & 0xffffu) == 0x8000u) {                 // nodata: n_0.x -32768
 		colour = vec4(0.0);
@@ -30,6 +39,7 @@ void main()
 	float c = cc.x, c2 = cc.y;
 #else
 	float c = shade(p, t), c2 = 0.0;
+#endif
 #endif
 	if (raw) {
 		colour = vec4(c, c2, 1.0, 0.0);

@@ -8,8 +8,9 @@
 // tune.js puts "#version 300 es" and four constants before it, and
 // compiles one program for each combination it meets: B, the scales
 // used (1 .. the page's), METHOD (0 exaggerated, 1 toon, 2 cosine, 3
-// lambert), TWO (1 when c' is wanted) and Z1 (1 when the z factor is 1,
-// so that the normals need no normalising).  With them constant the loop
+// lambert, 4 texture), TWO (1 when c' is wanted) and Z1 (1 when the z
+// factor is 1, so that the normals need no normalising).  A texture
+// page has no normals: t itself, and shade_texture() its tone.  With them constant the loop
 // has a known length and no branch is left: software WebGL (SwiftShader)
 // draws a frame a sixth faster so.
 precision highp float;
@@ -120,4 +121,24 @@ LV shade(ivec2 p, uvec4 t)
 	}
 	return clamp(0.5 + 0.5 * (k[B] * nil + sum), 0.0, 1.0);  // eq. 5, n_b . l
 #endif
+}
+
+// -m texture (src/lib/texture.c's tone): c = 1/2 + 1/2 tanh(t 2^(E/2 -
+// 1)) in its logistic form 1 / (1 + e^(-2^(E/2) t)), as exshade computes
+// it, with t at the page's z factor F: t0 (F / F0)^alpha, t0 the page's
+// (at F0).
+uniform highp sampler2D tvalues;  // t0, nodata above 1e29
+uniform float tgain;              // (F / F0)^alpha
+uniform float e2;                 // 2^(E/2)
+
+// t at P, or above 1e29 at nodata.
+float texture_t(ivec2 p)
+{
+	float t0 = texelFetch(tvalues, p, 0).r;
+	return t0 > 1e29 ? t0 : t0 * tgain;
+}
+
+float shade_texture(float t)
+{
+	return 1.0 / (1.0 + exp(-e2 * t));
 }

@@ -13,8 +13,13 @@ const t0 = performance.now();
 // ---- settings: the URL fragment's names, the CLI's ranges ----
 
 const NUMBER = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/;
-const METHODS = ['exaggerated', 'toon', 'cosine', 'lambert'];
-const MAPS = ['gray', 'gamma', 'gooch', 'duotone'];
+// A page holds the normals of the light-based methods, or -m texture's t
+// (meta.texture), which shades no light and no 2D map.
+const ALL_METHODS = ['exaggerated', 'toon', 'cosine', 'lambert', 'texture'];
+const ALL_MAPS = ['gray', 'gamma', 'gooch', 'duotone'];
+const TEXTURE = meta.texture;
+const METHODS = TEXTURE ? ['texture'] : ALL_METHODS.slice(0, 4);
+const MAPS = TEXTURE ? ALL_MAPS.slice(0, 3) : ALL_MAPS;
 
 function number(lo, hi, open) {
 	return (text) => {
@@ -47,9 +52,11 @@ function oneof(names) {
 const SETTINGS = [
 	{ name: 'method', label: 'method', choices: METHODS, parse: oneof(METHODS) },
 	{ name: 'az', label: 'azimuth', min: 0, max: 360, step: 1,
-	  parse: number(-1e300, 1e300) },
+	  parse: number(-1e300, 1e300), uses: (s) => s.method !== 'texture' },
 	{ name: 'alt', label: 'altitude', min: 0, max: 90, step: 0.5,
-	  parse: number(0, 90) },
+	  parse: number(0, 90), uses: (s) => s.method !== 'texture' },
+	{ name: 'enhance', label: 'enhance E', min: -4, max: 10, step: 0.1,
+	  parse: number(-20, 20), uses: (s) => s.method === 'texture' },
 	{ name: 'a', label: 'gain a', min: 0, max: 100, step: 0.5,
 	  parse: number(0, 1e9), uses: (s) => s.method === 'exaggerated' || s.method === 'toon' },
 	{ name: 'p', label: 'power p', min: -3, max: 3, step: 0.05,
@@ -160,6 +167,17 @@ function unpredict(bytes, off, out, at) {
 
 let heights = null;
 
+// Floats as tune.c's put_floats() writes them: each one's bits less those
+// of the cell to its left (column 0: above), the four bytes plane by plane.
+function floats(bytes) {
+	const n = W * H, u = new Uint32Array(n);
+	for (let i = 0; i < n; i++) {
+		const r = bytes[i] | (bytes[n + i] << 8) | (bytes[2 * n + i] << 16) | (bytes[3 * n + i] << 24);
+		u[i] = r + (i % W ? u[i - 1] : i ? u[i - W] : 0);
+	}
+	return new Float32Array(u.buffer);
+}
+
 // ---- WebGL2 ----
 
 const canvas = $('canvas');
@@ -215,6 +233,11 @@ function setup(layers) {
 	}
 	for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
 		gl.texParameteri(gl.TEXTURE_2D_ARRAY, p, gl.NEAREST);
+	pixelTarget();
+}
+
+// The 1 x 1 float target of the readout, and the program.
+function pixelTarget() {
 	const pixel = gl.createTexture();
 	gl.activeTexture(gl.TEXTURE1);
 	gl.bindTexture(gl.TEXTURE_2D, pixel);
@@ -229,17 +252,36 @@ function setup(layers) {
 	shader();
 }
 
+// A texture page: t as a float texture on unit 2 (nodata as 1e30), and
+// the readout's target.
+function setupTexture(t) {
+	if (!gl.getExtension('EXT_color_buffer_float'))
+		throw new Error('this browser\'s WebGL2 cannot render to float textures (EXT_color_buffer_float)');
+	const tex = gl.createTexture(), data = new Float32Array(W * H);
+	for (let i = 0; i < W * H; i++)
+		data[i] = isNaN(t[i]) ? 1e30 : t[i];
+	gl.activeTexture(gl.TEXTURE2);
+	gl.bindTexture(gl.TEXTURE_2D, tex);
+	gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R32F, W, H);
+	gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, W, H, gl.RED, gl.FLOAT, data);
+	for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER])
+		gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
+	pixelTarget();
+}
+
 // The program for the current b, method and colour map (compiled the
 // first time they meet), in use.
 function shader() {
 	const s = state, two = s.colormap === 'duotone' ? 1 : 0, z1 = s.z === 1 ? 1 : 0;
-	const m = METHODS.indexOf(s.method), key = `${s.b} ${m} ${two} ${z1}`;
+	const b = TEXTURE ? 0 : s.b;
+	const m = ALL_METHODS.indexOf(s.method), key = `${b} ${m} ${two} ${z1}`;
 	if (!programs.has(key)) {
 		const p = program('quad', ['shade', 'colour'],
-			`#define B ${s.b}\n#define METHOD ${m}\n#define TWO ${two}\n#define Z1 ${z1}`);
+			`#define B ${b}\n#define METHOD ${m}\n#define TWO ${two}\n#define Z1 ${z1}`);
 		const u = {};
 		for (const n of ['normals', 'quant', 'rows', 'z', 'a', 'k', 'light',
-		                 'light2', 'colormap', 'gamma', 'raw', 'origin'])
+		                 'light2', 'colormap', 'gamma', 'raw', 'origin',
+		                 'tvalues', 'tgain', 'e2'])
 			u[n] = gl.getUniformLocation(p, n);
 		programs.set(key, { p, u });
 	}
@@ -283,6 +325,11 @@ function uniformsOf(raw, x, y) {
 	gl.uniform1f(u('gamma'), s.gamma);
 	gl.uniform1i(u('raw'), raw ? 1 : 0);
 	gl.uniform2i(u('origin'), x, y);
+	if (TEXTURE) {
+		gl.uniform1i(u('tvalues'), 2);
+		gl.uniform1f(u('tgain'), Math.pow(s.z / meta.z0, meta.detail));
+		gl.uniform1f(u('e2'), Math.pow(2, s.enhance / 2));
+	}
 }
 
 // One pass: the shading and its colours straight into the canvas.
@@ -371,7 +418,11 @@ async function pngDataURL() {
 const fmt = (v) => String(v);
 
 function command() {
-	const s = state, w = ['exshade', '-m', s.method, '-az', fmt(s.az), '-alt', fmt(s.alt)];
+	const s = state, w = ['exshade', '-m', s.method];
+	if (TEXTURE)
+		w.push('--enhance', fmt(s.enhance));
+	else
+		w.push('-az', fmt(s.az), '-alt', fmt(s.alt));
 	if (s.method === 'exaggerated' || s.method === 'toon')
 		w.push('-a', fmt(s.a));
 	if (s.method === 'exaggerated')
@@ -421,7 +472,10 @@ function buildPanel() {
 		? `the whole DEM averaged down by area to ${W} x ${H} pixels (from ${meta.source_width} x ${meta.source_height})`
 		: `the whole DEM at full resolution, ${W} x ${H} pixels`;
 	$('what').textContent = `${what}; CRS ${meta.crs}; spacing ${meta.spacing}.`;
-	$('fixed').textContent = `Smoothing --smooth ${meta.smooth}, --sigma ${meta.sigma}, ${B} scales held (b at most ${B}), ${meta.mode === 'window' ? 'window ' + meta.window_opt : 'the whole DEM'}${meta.fixed.includes(' -b ') ? ', band ' + meta.fixed.split(' -b ')[1].split(' ')[0] : ''}. To change them, make a new page:`;
+	const held = TEXTURE
+		? `Texture shading's t at --detail ${meta.detail} (the tone and the z factor move live)`
+		: `Smoothing --smooth ${meta.smooth}, --sigma ${meta.sigma}, ${B} scales held (b at most ${B})`;
+	$('fixed').textContent = `${held}, ${meta.mode === 'window' ? 'window ' + meta.window_opt : 'the whole DEM'}${meta.fixed.includes(' -b ') ? ', band ' + meta.fixed.split(' -b ')[1].split(' ')[0] : ''}. To change them, make a new page:`;
 	const box = $('controls');
 	for (const x of SETTINGS) {
 		const r = document.createElement('div');
@@ -523,7 +577,9 @@ function readoutAt(x, y) {
 	}
 	const v = shadedAt(x, y);
 	let text = `pixel ${x}, ${y} (of the page): c = ${v[0].toFixed(4)}`;
-	if (state.colormap === 'duotone')
+	if (TEXTURE)
+		text += `, t = ${Number(v[1].toPrecision(6))}`;
+	else if (state.colormap === 'duotone')
 		text += `, c' = ${v[1].toFixed(4)}`;
 	text += `, height ${Number(h.toPrecision(6))}`;
 	$('readout').textContent = text;
@@ -540,22 +596,16 @@ async function main() {
 	if (!gl)
 		throw new Error('this browser has no WebGL2');
 	const td = performance.now();
-	const parts = await Promise.all([...Array(B + 1).keys()].map((i) => blob('n' + i))
-		.concat([blob('heights')]));
+	const ids = TEXTURE ? ['t'] : [...Array(B + 1).keys()].map((i) => 'n' + i);
+	const parts = await Promise.all(ids.concat(['heights']).map(blob));
 	const layers = [];
-	for (let i = 0; i <= B; i++) {
+	for (let i = 0; i <= B && !TEXTURE; i++) {
 		const l = new Int16Array(2 * W * H);
 		unpredict(parts[i], 0, l, 0);
 		unpredict(parts[i], 2 * W * H, l, 1);
 		layers.push(l);
 	}
-	// heights: bits less those of the cell to the left (column 0: above)
-	const hb = parts[B + 1], n = W * H, hu = new Uint32Array(n);
-	for (let i = 0; i < n; i++) {
-		const r = hb[i] | (hb[n + i] << 8) | (hb[2 * n + i] << 16) | (hb[3 * n + i] << 24);
-		hu[i] = r + (i % W ? hu[i - 1] : i ? hu[i - W] : 0);
-	}
-	heights = new Float32Array(hu.buffer);
+	heights = floats(parts[parts.length - 1]);
 	// A check of the decoding: the heights' range is the one exshade saw.
 	let lo = Infinity, hi = -Infinity;
 	for (const h of heights)
@@ -567,7 +617,10 @@ async function main() {
 	if (lo <= hi && !(near(lo, meta.zmin) && near(hi, meta.zmax)))
 		throw new Error(`the page's heights are damaged (${lo} to ${hi}, not ${meta.zmin} to ${meta.zmax})`);
 	const decoded = performance.now() - td;
-	setup(layers);
+	if (TEXTURE)
+		setupTexture(floats(parts[0]));
+	else
+		setup(layers);
 	draw();
 	const first = performance.now();   // since the page was opened
 	const timing = { first_frame_ms: first, decode_ms: decoded };

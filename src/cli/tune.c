@@ -18,7 +18,14 @@
  * (JPEG-LS's median predictor), zigzagged, split into low and high bytes
  * and deflated (zlib, through GDAL); heights as below; base64 in the
  * page.  The page undoes it with the
- * browser's DecompressionStream. */
+ * browser's DecompressionStream.
+ *
+ * -m texture (a global operator, texture_run.h) has no normals to
+ * shade: the page holds t itself, the render's Float32 values at the
+ * page's --detail, encoded as the heights are, and shades its tone live:
+ * c = 1 / (1 + e^(-2^(E/2) t)), the logistic form of 1/2 + 1/2 tanh(t
+ * 2^(E/2 - 1)), with t at another z factor F being t (F / F0)^alpha
+ * (zn is linear in z over (zmax - zmin)^(1 - alpha)). */
 #include <errno.h>
 #include <stdarg.h>
 #include <math.h>
@@ -51,7 +58,7 @@ extern const char tune_page_html[], tune_tune_js[], tune_shade_glsl[],
 int tune_check(const struct options *o)
 {
 	static const char *const methods[] = { "exaggerated", "toon", "cosine",
-	                                       "lambert" };
+	                                       "lambert", "texture" };
 	if (!o->tune) {
 		if (o->has_tune_size) {
 			error_set("--tune-size: applies only with --tune");
@@ -63,8 +70,8 @@ int tune_check(const struct options *o)
 	for (size_t i = 0; i < sizeof methods / sizeof *methods; i++)
 		known |= strcmp(o->method, methods[i]) == 0;
 	if (!known) {
-		error_set("--tune: the page shades -m exaggerated, toon, cosine or "
-		          "lambert, not %s", o->method);
+		error_set("--tune: the page shades -m exaggerated, toon, cosine, "
+		          "lambert or texture, not %s", o->method);
 		return -1;
 	}
 	if (o->colormap && strcmp(o->colormap, "gray") != 0 &&
@@ -228,6 +235,7 @@ static const struct shade_method capture = {
 struct normals {
 	int w, h, b;
 	int16_t *n;      /* component C of scale I at n + (2 I + C) N */
+	float *t;        /* or -m texture's t (then no N) */
 	float *z;        /* heights, NaN at nodata */
 	double zmin, zmax;
 	bool any;        /* a valid cell */
@@ -311,6 +319,45 @@ static int capture_normals(const struct options *o, struct dem *d,
 		j.steep_limit = 0;
 		nm->any = false;
 	}
+	if (ticks >= 0 && ticks < 40)
+		fputc('\n', stderr);
+	return rc;
+}
+
+/* -m texture: window row Y of t and the heights. */
+static int texture_row(void *data, int y, const float *c, size_t plane)
+{
+	struct normals *nm = data;
+	size_t row = (size_t)y * (size_t)nm->w;
+	memcpy(nm->t + row, c, sizeof(float) * (size_t)nm->w);
+	memcpy(nm->z + row, c + plane, sizeof(float) * (size_t)nm->w);
+	for (int x = 0; x < nm->w; x++) {
+		float z = c[plane + x];
+		if (!isnan(z)) {
+			if (!nm->any || z < nm->zmin)
+				nm->zmin = z;
+			if (!nm->any || z > nm->zmax)
+				nm->zmax = z;
+			nm->any = true;
+		}
+	}
+	return 0;
+}
+
+/* t of the window, as the render of -ot Float32 gives it. */
+static int capture_texture(const struct render_job *job, struct normals *nm)
+{
+	struct render_job j = *job;
+	j.texture.tone = 0;
+	j.lights = 1;
+	j.heights = true;
+	j.layers = false;
+	j.block_sink = NULL;
+	j.block_flush = NULL;
+	j.band_bytes = j.tile_bytes = 0;
+	j.align_w = j.align_h = 0;
+	int ticks = -1;
+	int rc = render_run(&j, texture_row, nm, msg_progress, &ticks);
 	if (ticks >= 0 && ticks < 40)
 		fputc('\n', stderr);
 	return rc;
@@ -522,6 +569,31 @@ static int put_blob(struct page *pg, const char *id, const void *p, size_t n,
 	return 0;
 }
 
+/* The N floats V, rows of W, into the page as blob ID: rounded to 16
+ * bits of mantissa (whole numbers exact to 131072), their bits less those
+ * of the cell to the left (or above, in column 0), the four bytes plane
+ * by plane; BUF holds 4 N bytes. */
+static int put_floats(struct page *pg, const char *id, const float *v,
+                      size_t n, size_t w, unsigned char *buf, double *bytes)
+{
+	uint32_t prev = 0, first = 0;
+	for (size_t i = 0; i < n; i++) {
+		uint32_t u;
+		memcpy(&u, &v[i], 4);
+		if (isfinite(v[i]))
+			u = (u + 0x40u) & ~(uint32_t)0x7f;
+		if (i % w == 0) {
+			prev = first;
+			first = u;
+		}
+		uint32_t r = u - prev;
+		prev = u;
+		for (int k = 0; k < 4; k++)
+			buf[k * n + i] = (unsigned char)(r >> (8 * k));
+	}
+	return put_blob(pg, id, buf, 4 * n, bytes);
+}
+
 static int put_data(struct page *pg, const struct normals *nm)
 {
 	size_t n = (size_t)nm->w * (size_t)nm->h;
@@ -532,35 +604,18 @@ static int put_data(struct page *pg, const struct normals *nm)
 	}
 	double bytes = 0;
 	int rc = 0;
-	for (int i = 0; i <= nm->b && rc == 0; i++) {
+	if (nm->t)
+		rc = put_floats(pg, "t", nm->t, n, (size_t)nm->w, buf, &bytes);
+	for (int i = 0; !nm->t && i <= nm->b && rc == 0; i++) {
 		char id[32];
 		predict(nm->n + (size_t)(2 * i) * n, nm->w, nm->h, buf);
 		predict(nm->n + (size_t)(2 * i + 1) * n, nm->w, nm->h, buf + 2 * n);
 		snprintf(id, sizeof id, "n%d", i);
 		rc = put_blob(pg, id, buf, 4 * n, &bytes);
 	}
-	if (rc == 0) {
-		/* Heights, for the cursor's readout: floats rounded to 16 bits
-		 * of mantissa (whole numbers exact to 131072), their bits less
-		 * those of the cell to the left (or above, in column 0), the four
-		 * bytes plane by plane. */
-		uint32_t prev = 0, first = 0;
-		for (size_t i = 0; i < n; i++) {
-			uint32_t u;
-			memcpy(&u, &nm->z[i], 4);
-			if (isfinite(nm->z[i]))
-				u = (u + 0x40u) & ~(uint32_t)0x7f;
-			if (i % (size_t)nm->w == 0) {
-				prev = first;
-				first = u;
-			}
-			uint32_t r = u - prev;
-			prev = u;
-			for (int k = 0; k < 4; k++)
-				buf[k * n + i] = (unsigned char)(r >> (8 * k));
-		}
-		rc = put_blob(pg, "heights", buf, 4 * n, &bytes);
-	}
+	if (rc == 0)
+		rc = put_floats(pg, "heights", nm->z, n, (size_t)nm->w, buf,
+		                &bytes);
 	free(buf);
 	return rc;
 }
@@ -630,8 +685,12 @@ static void put_meta(struct page *pg, const struct options *o,
 	     mode, nm->w, nm->h, src_w, src_h, win[0], win[1], win[2], win[3]);
 	/* The options the page cannot change, as command-line words. */
 	char fixed[512] = "", window[256] = "", n1[32], n2[32], n3[32], n4[32];
-	snprintf(fixed, sizeof fixed, "--sigma %s --smooth %s", num(n1, o->sigma),
-	         o->smooth);
+	bool texture = job->method->global;
+	if (texture)
+		snprintf(fixed, sizeof fixed, "--detail %s", num(n1, o->detail));
+	else
+		snprintf(fixed, sizeof fixed, "--sigma %s --smooth %s",
+		         num(n1, o->sigma), o->smooth);
 	if (o->band != 1)
 		snprintf(fixed + strlen(fixed), sizeof fixed - strlen(fixed),
 		         " -b %d", o->band);
@@ -655,13 +714,17 @@ static void put_meta(struct page *pg, const struct options *o,
 	     nm->any ? nm->zmin : 0, nm->any ? nm->zmax : 0, o->tune_size);
 	puts_(pg, ",\"smooth\":");
 	put_json_string(pg, o->smooth);
+	putf(pg, ",\"texture\":%s,\"detail\":%.17g,\"z0\":%.17g",
+	     texture ? "true" : "false", o->detail, o->zfactor);
 	const char *map = o->colormap2d ? "duotone"
 	                : o->colormap ? o->colormap : "gray";
 	putf(pg, ",\"start\":{\"method\":\"%s\",\"az\":%.17g,\"alt\":%.17g,"
 	     "\"a\":%.17g,\"p\":%.17g,\"contrast\":%.17g,\"b\":%d,\"z\":%.17g,"
-	     "\"colormap\":\"%s\",\"az2\":%.17g,\"gamma\":%.17g}}",
+	     "\"colormap\":\"%s\",\"az2\":%.17g,\"gamma\":%.17g,"
+	     "\"enhance\":%.17g}}",
 	     o->method, o->azimuth, o->altitude, o->exaggeration, o->power,
-	     o->contrast, nm->b, o->zfactor, map, o->azimuth2, o->gamma);
+	     o->contrast, nm->b, o->zfactor, map, o->azimuth2, o->gamma,
+	     o->enhance);
 }
 
 /* The template up to the marker "<!--exshade:NAME-->" (from *AT), then
@@ -720,7 +783,9 @@ int tune_write(const struct options *o, struct dem *d,
                const int win[4], void (*temp)(const char *path))
 {
 	int rc = -1;
-	struct normals nm = { .w = win[2], .h = win[3], .b = job->shade.b };
+	bool texture = job->method->global;
+	struct normals nm = { .w = win[2], .h = win[3],
+	                      .b = texture ? 0 : job->shade.b };
 	struct page pg = { NULL, 0 };
 	char *tmp = NULL;
 	if (nm.w > TUNE_MAX_SIDE || nm.h > TUNE_MAX_SIDE) {
@@ -744,9 +809,12 @@ int tune_write(const struct options *o, struct dem *d,
 		return -1;
 	}
 	temp(tmp);
-	nm.n = malloc(sizeof(int16_t) * 2 * (size_t)(nm.b + 1) * n);
+	if (texture)
+		nm.t = malloc(sizeof(float) * n);
+	else
+		nm.n = malloc(sizeof(int16_t) * 2 * (size_t)(nm.b + 1) * n);
 	nm.z = malloc(sizeof(float) * n);
-	if (!nm.n || !nm.z) {
+	if ((!nm.n && !nm.t) || !nm.z) {
 		error_set("out of memory");
 		goto cleanup;
 	}
@@ -755,7 +823,8 @@ int tune_write(const struct options *o, struct dem *d,
 	                 : averaged.done ? "average" : "whole";
 	int src_w = averaged.done ? averaged.w : d->width;
 	int src_h = averaged.done ? averaged.h : d->height;
-	if (capture_normals(o, d, job, &nm) < 0)
+	if (texture ? capture_texture(job, &nm) < 0
+	            : capture_normals(o, d, job, &nm) < 0)
 		goto cleanup;
 	if (put_page(&pg, o, d, sp, job, win, &nm, src_w, src_h, mode) < 0)
 		goto cleanup;
@@ -784,6 +853,7 @@ cleanup:
 	temp(NULL);
 	free(tmp);
 	free(nm.n);
+	free(nm.t);
 	free(nm.z);
 	return rc;
 }

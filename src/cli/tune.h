@@ -4,8 +4,9 @@
  * and shaders, built into the binary): the normals n_0 .. n_b of a region
  * as exshade's own render computes them, at z = 1, quantised and deflated
  * into it, and a WebGL2 shader that shades them live (method.md section
- * 5).  The region is a window at full resolution, or the whole DEM
- * averaged down by area (gdalwarp -r average -ts) to fit --tune-size. */
+ * 5); for -m texture, texture shading's t of the region and its tone.
+ * The region is a window at full resolution, or the whole DEM averaged
+ * down by area (gdalwarp -r average -ts) to fit --tune-size. */
 #ifndef TUNE_H
 #define TUNE_H
 
