@@ -51,6 +51,13 @@ convert "$tmp/multidirectional.png" "$tmp/igor.png" "$tmp/curvature.png" +append
 	"$top/doc/peers.png"
 echo "wrote doc/peers.png from $dem"
 
+# Texture shading (-m texture, Leland Brown's) beside exaggerated
+# shading on the same DEM.
+"$top/exshade" -q -m texture "$dem" "$tmp/texture.tif"
+gdal_translate -q -of PNG "$tmp/texture.tif" "$tmp/texture.png"
+convert "$tmp/exshade.png" "$tmp/texture.png" +append "$top/doc/texture.png"
+echo "wrote doc/texture.png from $dem"
+
 # The tuning page (--tune), as tests/cli_tune.sh's headless Chromium
 # shows it.
 if command -v chromium > /dev/null && [ -f "$top/Makefile" ]; then
