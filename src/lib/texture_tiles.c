@@ -51,8 +51,9 @@
  * halo 64 and 128, detail 0.5 to 1.5: |c - c_global| at most 2.2e-4
  * (1/18 of a Byte level); tests/unit_texture.c (synthetic 700 x 643 with
  * and without holes, jacksboro, Luxembourg with its nodata): at most
- * 3e-4; tests/bench/texture (make-sample's 8192^2 fractal, tiles of 2048
- * in 64 MiB): 0.054 % of the pixels 1 Byte level apart, none more.
+ * 3e-4; make-sample's 8192^2 fractal: tiles of 2048 (the library in 64
+ * MiB) 0.054 % of the pixels 1 Byte level apart, none more; tiles of 1024
+ * (exshade --mem-limit 64M, tests/bench/texture) 0.099 %, none more.
  *
  * The holes are filled as texture_fill.h says: its coarse levels once
  * for the raster (one more pass), and each strip and tile fills its own
