@@ -205,6 +205,10 @@ expect_error "--detail 2.5" 2 'detail.*out of range' -- -m texture --detail 2.5 
 expect_error "--detail -1" 2 'detail.*out of range' -- -m texture --detail -1 "$WORK/syn.tif" "$WORK/e.tif"
 expect_error "--enhance 21" 2 'enhance.*out of range' -- -m texture --enhance 21 "$WORK/syn.tif" "$WORK/e.tif"
 expect_error "--detail x" 2 'detail.*not a number' -- -m texture --detail x "$WORK/syn.tif" "$WORK/e.tif"
+expect_error "--detail 1/0" 2 'detail.*not a number or a fraction' -- -m texture --detail 1/0 "$WORK/syn.tif" "$WORK/e.tif"
+expect_error "--detail 5/2" 2 'detail: 5/2 is out of range' -- -m texture --detail 5/2 "$WORK/syn.tif" "$WORK/e.tif"
+"$EXSHADE" -q -m texture --detail 2/3 "$WORK/syn.tif" "$WORK/frac.tif" &&
+	check "--detail 2/3 is the default, bit for bit" cmp "$WORK/frac.tif" "$WORK/whole.tif"
 expect_error "--detail without texture" 2 'detail: applies only to -m texture' -- --detail 1 "$WORK/syn.tif" "$WORK/e.tif"
 expect_error "--enhance without texture" 2 'enhance: applies only to -m texture' -- -m lambert --enhance 1 "$WORK/syn.tif" "$WORK/e.tif"
 expect_error "--colormap2d" 2 'colormap2d: -m texture has no light' -- -m texture --colormap2d duotone "$WORK/syn.tif" "$WORK/e.tif"
