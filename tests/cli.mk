@@ -6,6 +6,10 @@ tests_ref_exaggerated_SOURCES = tests/ref_exaggerated.c
 tests_ref_exaggerated_LDADD = $(GDAL_LIBS) $(PROJ_LIBS) -lm
 tests_ref_relief_SOURCES = tests/ref_relief.c tests/ref_svf.c tests/ref_svf.h
 tests_ref_relief_LDADD = $(GDAL_LIBS) $(PROJ_LIBS) -lm
+check_PROGRAMS += tests/texture_ref
+tests_texture_ref_SOURCES = tests/texture_ref.c tests/ref_texture.c \
+	tests/ref_texture.h
+tests_texture_ref_LDADD = $(GDAL_LIBS) $(PROJ_LIBS) -lm
 
 CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_reference.sh tests/cli_explain.sh tests/cli_options.sh \
@@ -13,7 +17,7 @@ CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_colour.sh tests/cli_peers.sh tests/cli_extensions.sh \
 	tests/cli_curvature.sh tests/cli_tune.sh tests/cli_threaded.sh \
 	tests/cli_ground.sh tests/cli_gdaldem.sh tests/cli_svf.sh tests/cli_slope.sh \
-	tests/cli_layers.sh
+	tests/cli_layers.sh tests/cli_texture.sh
 TESTS += $(CLI_TESTS)
 EXTRA_DIST += $(CLI_TESTS) tests/lib.sh tests/tune_compare.py tests/rvt_reference.py
 check_DATA = samples/radial-hill.tif

@@ -3,7 +3,8 @@ options table, the exshade command line made from the parameters (as
 QGIS's GdalAlgorithm.getConsoleCommands does for GDAL's tools), the run.
 
 Each algorithm (shade.py, colour2d.py, tint.py, svf.py, openness.py,
-slope.py, layered.py) only names itself and lists its options:
+slope.py, layered.py,
+texture.py) only names itself and lists its options:
 OPTION_KEYS, OVERRIDES for a default or a required parameter of its own,
 and FIXED for arguments it always passes (its method).
 """

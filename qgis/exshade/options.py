@@ -18,7 +18,7 @@ dialog, so its error message (and its limits) are the ones the user sees.
 # exshade's default where there is one.
 METHODS = ('exaggerated', 'toon', 'cosine', 'lambert', 'multidirectional',
            'combined', 'igor', 'curvature', 'svf', 'openness',
-           'openness-negative', 'slope')
+           'openness-negative', 'slope', 'texture')
 # The shadings (the lit methods) and the two openness methods: parts of it.
 SHADINGS = METHODS[:8]
 OPENNESS = ('openness', 'openness-negative')
@@ -177,6 +177,15 @@ OPTIONS = [
            'gone (default: a quarter of the raster\'s smaller side); only '
            'with a focus point. 0 leaves it to exshade.', default=0, auto=0,
            advanced=True),
+    Option('DETAIL', '--detail', 'number', 'Detail alpha',
+           'The order alpha of the fractional Laplacian, 0..2 (default 2/3, '
+           'Brown\'s usual value): 0 gives the heights themselves, '
+           'normalised; the larger, the finer the detail that shows; 2 is '
+           'the Laplacian.', default=2.0 / 3),
+    Option('ENHANCE', '--enhance', 'number', 'Enhance E (the tone\'s contrast)',
+           'The tone\'s contrast E, -20..20 (default 2; typically -4 to '
+           '10): c = 1/2 + 1/2 tanh(t 2^(E/2 - 1)). It does not change t, '
+           'the Float32 output.', default=2),
     Option('COLORMAP', '--colormap', 'enum', 'Colour map of the shading',
            '1D colour map of the shading c: gray, gamma or gooch (not set: '
            'the plain grey levels). See Colour, two lights and tints.',
@@ -231,6 +240,8 @@ SHADING = ['METHOD', 'BAND', 'AZIMUTH', 'ALTITUDE', 'ZFACTOR', 'ALG', 'SCALE',
            'EXAGGERATION', 'SCALES', 'POWER', 'SIGMA', 'CONTRAST', 'SMOOTH',
            'PRINCIPAL', 'FOCUS', 'FOCUS_RADIUS']
 OUTPUT = ['ALPHA', 'OUTPUT_TYPE', 'CREATION_OPTIONS', 'EXTRA']
+# Texture shading's: no light, no slopes, no scales.
+TEXTURE = ['DETAIL', 'ENHANCE', 'BAND', 'ZFACTOR', 'SCALE']
 
 
 def is_default(option, value):

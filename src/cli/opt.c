@@ -67,6 +67,8 @@ static void defaults(struct options *o)
 	o->radius = 10;
 	o->radius_suffix = "";
 	o->directions = 16;
+	o->detail = 2.0 / 3.0;
+	o->enhance = 2;
 }
 
 /* --preset vat: RVT's "Archaeological (VAT)" for general terrain
@@ -216,6 +218,33 @@ static int check_combinations(const struct options *o)
 		          "needs a multiscale method (exaggerated)", o->method);
 		return -1;
 	}
+	bool texture = shade_find(o->method)->global;
+	if (o->has_detail && !texture) {
+		error_set("--detail: applies only to -m texture");
+		return -1;
+	}
+	if (o->has_enhance && !texture) {
+		error_set("--enhance: applies only to -m texture");
+		return -1;
+	}
+	if (texture && o->colormap2d) {
+		error_set("--colormap2d: -m texture has no light; a 2D colour map "
+		          "needs two lights (use --colormap)");
+		return -1;
+	}
+	/* Texture shading is global (texture_run.c): no tile pass to share
+	 * with layers, nor one of its own to stack. */
+	if (texture && (o->nlayers > 0 || o->aerial > 0)) {
+		error_set("%s: not with -m texture (its global transform has no "
+		          "layers)", o->nlayers > 0 ? "--layer" : "--aerial");
+		return -1;
+	}
+	for (int i = 0; i < o->nlayers; i++)
+		if (shade_find(o->layer[i].method)->global) {
+			error_set("--layer %s: a global method is not a layer",
+			          o->layer[i].method);
+			return -1;
+		}
 	const struct shade_method *m = shade_find(o->method);
 	if (!stack_searches(o) &&
 	    (o->has_radius || o->has_directions || o->has_noise)) {

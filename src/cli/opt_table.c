@@ -102,6 +102,33 @@ static int take_method(const struct opt_entry *e, const char *label,
 	return 0;
 }
 
+/* A number in [LO, HI], or a fraction A/B of two (Brown's texture takes
+ * its detail so: 2/3). */
+static int take_ratio(const struct opt_entry *e, const char *label,
+                      const char *arg, struct options *o)
+{
+	const char *slash = strchr(arg, '/');
+	if (!slash)
+		return take_number(e, label, arg, o);
+	char a[64];
+	double num, den;
+	if ((size_t)(slash - arg) >= sizeof a ||
+	    (snprintf(a, sizeof a, "%.*s", (int)(slash - arg), arg),
+	     opt_number(label, a, -OPT_BIG, OPT_BIG, &num) < 0) ||
+	    opt_positive(label, slash + 1, OPT_BIG, &den) < 0) {
+		error_set("%s: '%s' is not a number or a fraction A/B", label, arg);
+		return -1;
+	}
+	double v = num / den;
+	if (!(v >= e->lo && v <= e->hi)) {
+		error_set("%s: %s is out of range (%g to %g)", label, arg, e->lo,
+		          e->hi);
+		return -1;
+	}
+	*FIELD(double, o, e->at) = v;
+	return 0;
+}
+
 static int take_alg(const struct opt_entry *e, const char *label,
                     const char *arg, struct options *o)
 {
@@ -449,8 +476,8 @@ static int take_focus(const struct opt_entry *e, const char *label,
 const struct opt_entry opt_table[] = {
 	{ "Shading", "-m, --method", "NAME",
 	  "exaggerated (default), toon, cosine, lambert, multidirectional, "
-	  "combined, igor, curvature, svf, openness, openness-negative or "
-	  "slope",
+	  "combined, igor, curvature, svf, openness, openness-negative, slope "
+	  "or texture",
 	  { "method" }, 'm',
 	  .take = take_method },
 	{ NULL, "-alg, --gradient-alg", "NAME",
@@ -507,6 +534,16 @@ const struct opt_entry opt_table[] = {
 	  "quarter of the smaller side)", { "focus-radius" }, 0,
 	  .take = take_positive, .at = OPT_AT(focus_radius),
 	  .hi = OPT_BIG },
+	{ NULL, "--detail", "ALPHA",
+	  "-m texture: the order of the fractional Laplacian, 0..2, or a "
+	  "fraction (default 2/3); higher shows finer detail", { "detail" }, 0,
+	  .take = take_ratio, .at = OPT_AT(detail), .lo = 0, .hi = 2,
+	  .has = OPT_HAS(has_detail) },
+	{ NULL, "--enhance", "E",
+	  "-m texture: the tone's contrast, c = 1/2 + 1/2 tanh(t 2^(E/2 - 1)), "
+	  "-20..20 (default 2)", { "enhance" }, 0,
+	  .take = take_number, .at = OPT_AT(enhance), .lo = -20, .hi = 20,
+	  .has = OPT_HAS(has_enhance) },
 	{ "Sky-view factor, openness, slope, layers", "--radius", "R",
 	  "the horizon search's radius: pixels of the finer direction of the "
 	  "centre row, or a ground distance (300m, 1.5km, 1000ft) (default 10)",

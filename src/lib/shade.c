@@ -10,7 +10,7 @@ const struct shade_method *const shade_methods[] = {
 	&shade_exaggerated, &shade_toon, &shade_cosine, &shade_lambert,
 	&shade_multidirectional, &shade_combined, &shade_igor, &shade_curvature,
 	&shade_svf, &shade_openness, &shade_openness_negative, &shade_slope,
-	NULL,
+	&shade_texture, NULL,
 };
 
 const struct shade_method *shade_find(const char *name)
