@@ -29,7 +29,8 @@ libexshade_a_SOURCES = \
 	src/colormap.h src/colormap.c src/colormap2d.h src/colormap2d.c \
 	src/compose.h src/compose.c src/attention.h src/attention.c \
 	src/principal.h src/principal.c src/overview.h src/overview.c \
-	src/timing.h src/timing.c
+	src/timing.h src/timing.c \
+	src/lib/webmerc.h src/lib/webmerc.c src/lib/zoomdem.h src/lib/zoomdem.c
 
 # The command line front end.
 bin_PROGRAMS = exshade

@@ -28,6 +28,11 @@ static const char *spacing_how(const struct spacing *sp, char *buf, size_t n)
 		         "(a = %.3f m, 1/f = %.9g)", sp->a,
 		         sp->f > 0 ? 1.0 / sp->f : 0.0);
 		break;
+	case SPACING_MERCATOR:
+		snprintf(buf, n, "Mercator: rows are parallels, geodesic per row on "
+		         "the CRS ellipsoid (a = %.3f m, 1/f = %.9g)", sp->a,
+		         sp->f > 0 ? 1.0 / sp->f : 0.0);
+		break;
 	case SPACING_SCALE:
 		if (sp->xscale == sp->yscale)
 			snprintf(buf, n, "-s: pixel size times the scale");
@@ -48,7 +53,8 @@ static void explain_widths(const struct spacing *sp,
                            const struct render_job *job)
 {
 	int h = sp->height, rows[3] = { 0, h / 2, h - 1 }, nr = 3;
-	bool by_row = sp->kind == SPACING_GEOGRAPHIC && h > 1;
+	bool by_row = (sp->kind == SPACING_GEOGRAPHIC ||
+	               sp->kind == SPACING_MERCATOR) && h > 1;
 	const char *unit = sp->kind == SPACING_SCALE || sp->kind == SPACING_NONE
 	                       ? "u" : "m";
 	printf("widths     round on the ground: a pixel of sigma(px) is %.6g %s "

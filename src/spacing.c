@@ -1,8 +1,11 @@
 /* spacing.c - ground geometry (method.md section 1). */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include <strings.h>
 
+#include <cpl_conv.h>
+#include <cpl_error.h>
 #include <geodesic.h>
 
 #include "exshade.h"
@@ -51,6 +54,95 @@ enum spacing_zunit spacing_vertical_unit(const char *unit, double *metres)
 			return units[i].kind;
 		}
 	return SPACING_Z_UNKNOWN;
+}
+
+/* Whether SRS is a Mercator projection (any +proj=merc: EPSG:3857, 3395,
+ * ...). */
+static bool is_mercator(OGRSpatialReferenceH srs)
+{
+	char *p4 = NULL;
+	CPLPushErrorHandler(CPLQuietErrorHandler);
+	bool merc = OSRIsProjected(srs) &&
+	            OSRExportToProj4(srs, &p4) == OGRERR_NONE && p4 &&
+	            strstr(p4, "+proj=merc ") != NULL;
+	CPLPopErrorHandler();
+	CPLFree(p4);
+	return merc;
+}
+
+/* The Mercator rule (method.md 1): rows are parallels, so each is spaced
+ * as a raster in degrees is.  The row's edges and centre are taken back to
+ * latitude, its cells' width to longitude, by the CRS's own inverse
+ * (EPSG:3857's spherical one gives WGS 84 degrees), and measured by
+ * geodesics on the CRS's ellipsoid: dx_r across a cell along the parallel
+ * of the row's centre, dy_r along a meridian between the row's edges.
+ * Returns 0, or -1 when the CRS has no ellipsoid or its inverse fails (the
+ * caller then spaces the raster as projected). */
+static int mercator_rows(struct spacing *s, const double gt[6], int height,
+                         OGRSpatialReferenceH srs)
+{
+	OGRErr e1 = OGRERR_NONE, e2 = OGRERR_NONE;
+	double a = OSRGetSemiMajor(srs, &e1), invf = OSRGetInvFlattening(srs, &e2);
+	if (e1 != OGRERR_NONE || !(a > 0))
+		return -1;
+	OGRSpatialReferenceH geo = OSRCloneGeogCS(srs);
+	if (!geo)
+		return -1;
+	OSRSetAxisMappingStrategy(geo, OAMS_TRADITIONAL_GIS_ORDER);
+	OGRSpatialReferenceH src = OSRClone(srs);
+	OSRSetAxisMappingStrategy(src, OAMS_TRADITIONAL_GIS_ORDER);
+	CPLPushErrorHandler(CPLQuietErrorHandler);
+	OGRCoordinateTransformationH ct = OCTNewCoordinateTransformation(src, geo);
+	CPLPopErrorHandler();
+	double rad = OSRGetAngularUnits(geo, NULL);
+	double deg = rad > 0 ? rad * 180.0 / M_PI : 1.0;
+	OSRDestroySpatialReference(geo);
+	OSRDestroySpatialReference(src);
+	if (!ct)
+		return -1;
+	/* Points 0..2h: the row edges (even) and centres (odd) at the western
+	 * edge; 2h+1: one cell east of point 0. */
+	size_t n = 2 * (size_t)height + 2;
+	double *x = malloc(sizeof(double) * n), *y = malloc(sizeof(double) * n);
+	int *ok = malloc(sizeof(int) * n);
+	int rc = -1;
+	if (x && y && ok) {
+		for (size_t k = 0; k + 1 < n; k++) {
+			x[k] = gt[0];
+			y[k] = gt[3] + 0.5 * (double)k * gt[5];
+		}
+		x[n - 1] = gt[0] + gt[1];
+		y[n - 1] = gt[3];
+		CPLPushErrorHandler(CPLQuietErrorHandler);
+		int all = OCTTransformEx(ct, (int)n, x, y, NULL, ok);
+		CPLPopErrorHandler();
+		for (size_t k = 0; all && k < n; k++)
+			all = ok[k] && isfinite(x[k]) && isfinite(y[k]);
+		if (all) {
+			struct geod_geodesic g;
+			s->a = a;
+			s->f = invf > 0 ? 1.0 / invf : 0.0;
+			geod_init(&g, s->a, s->f);
+			double dlon = fabs(x[n - 1] - x[0]) * deg, s12, az1, az2;
+			for (int r = 0; r < height; r++) {
+				double lc = fmax(-90.0, fmin(90.0, y[2 * r + 1] * deg));
+				double l0 = fmax(-90.0, fmin(90.0, y[2 * r] * deg));
+				double l1 = fmax(-90.0, fmin(90.0, y[2 * r + 2] * deg));
+				geod_inverse(&g, lc, 0.0, lc, dlon, &s12, &az1, &az2);
+				s->dx[r] = s12;
+				geod_inverse(&g, l0, 0.0, l1, 0.0, &s12, &az1, &az2);
+				s->dy[r] = s12;
+				if (!(s->dx[r] > 1e-6 * s->dy[r]))
+					s->dx[r] = 1e-6 * s->dy[r];
+			}
+			rc = 0;
+		}
+	}
+	free(x);
+	free(y);
+	free(ok);
+	OCTDestroyCoordinateTransformation(ct);
+	return rc;
 }
 
 struct spacing *spacing_new(const double gt[6], int height,
@@ -111,6 +203,11 @@ struct spacing *spacing_new_xy(const double gt[6], int height,
 			if (!(s->dx[r] > 1e-6 * s->dy[r]))
 				s->dx[r] = 1e-6 * s->dy[r];
 		}
+		spacing_round(s);
+		return s;
+	} else if (srs && is_mercator(srs) && mercator_rows(s, gt, height, srs) == 0) {
+		s->kind = SPACING_MERCATOR;
+		s->unit = OSRGetLinearUnits(srs, NULL);
 		spacing_round(s);
 		return s;
 	} else if (srs && OSRIsProjected(srs)) {

@@ -8,6 +8,7 @@
 enum spacing_kind {
 	SPACING_PROJECTED,   /* |pw| * linear unit */
 	SPACING_GEOGRAPHIC,  /* geodesic, per row */
+	SPACING_MERCATOR,    /* +proj=merc: geodesic per row, as in degrees */
 	SPACING_SCALE,       /* -s given */
 	SPACING_NONE,        /* no CRS, no -s: pixel units = vertical units */
 };

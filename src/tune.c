@@ -617,6 +617,8 @@ static void put_meta(struct page *pg, const struct options *o,
 	put_json_string(pg, crs);
 	const char *spacing = sp->kind == SPACING_GEOGRAPHIC
 	                    ? "geographic: geodesic spacing per row"
+	                    : sp->kind == SPACING_MERCATOR
+	                    ? "Mercator: geodesic spacing per row"
 	                    : sp->kind == SPACING_PROJECTED ? "projected"
 	                    : sp->kind == SPACING_SCALE ? "-s scale"
 	                    : "none: pixel units as height units";
