@@ -6,10 +6,12 @@ ACLOCAL_AMFLAGS = -I m4
 # accepts (configure.ac says why each).
 AM_CFLAGS = -std=c11 -Wall -Wextra -Wno-unused-parameter $(OPENMP_CFLAGS) \
 	$(OPT_CFLAGS) \
-	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
+	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) \
+	$(SQLITE_CFLAGS)
 AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src
 AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_FLAGS)
-CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
+CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) \
+	$(SQLITE_LIBS) -lm
 
 # The shading core: never prints, never exits, knows nothing of argv.
 noinst_LIBRARIES = libexshade.a
@@ -30,7 +32,9 @@ libexshade_a_SOURCES = \
 	src/compose.h src/compose.c src/attention.h src/attention.c \
 	src/principal.h src/principal.c src/overview.h src/overview.c \
 	src/timing.h src/timing.c \
-	src/lib/webmerc.h src/lib/webmerc.c src/lib/zoomdem.h src/lib/zoomdem.c
+	src/lib/webmerc.h src/lib/webmerc.c src/lib/zoomdem.h src/lib/zoomdem.c \
+	src/lib/tileimage.h src/lib/tileimage.c src/lib/mbtiles.h src/lib/mbtiles.c \
+	src/lib/xyzdir.h src/lib/xyzdir.c src/lib/tileout.h src/lib/tileout.c
 
 # The command line front end.
 bin_PROGRAMS = exshade
@@ -103,14 +107,14 @@ TSAN_CC = clang
 TSAN_FLAGS = -g -O1 -fsanitize=thread -fopenmp -fno-omit-frame-pointer -std=c11 \
 	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src \
 	-fno-math-errno -fno-trapping-math -ffp-contract=off \
-	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
+	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(SQLITE_CFLAGS)
 TSAN_TESTS = tests/cli_threaded.sh tests/cli_georef.sh tests/cli_pipes.sh
 tests/tsan/exshade: $(libexshade_a_SOURCES) $(exshade_SOURCES) $(nodist_exshade_SOURCES)
 	@mkdir -p tests/tsan
 	$(AM_V_CC)$(TSAN_CC) $(TSAN_FLAGS) -o $@ \
 		$(addprefix $(srcdir)/,$(filter %.c,$(libexshade_a_SOURCES) $(exshade_SOURCES))) \
 		$(nodist_exshade_SOURCES) \
-		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
+		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(SQLITE_LIBS) -lm
 check-tsan: all $(check_PROGRAMS) tests/tsan/exshade
 	@archer="$$($(TSAN_CC) -print-resource-dir)/../../libarcher.so"; \
 	test -f "$$archer" || { echo "check-tsan: $$archer not found (install libomp-14-dev)"; exit 1; }; \

@@ -14,13 +14,16 @@ PKG_PROG_PKG_CONFIG
 AS_IF([test "x$ac_cv_prog_cc_c11" = xno],
       [AC_MSG_ERROR([a C11 compiler is required])])
 
-# The three libraries exshade is built on, all found through pkg-config.
+# The libraries exshade is built on, all found through pkg-config.
 PKG_CHECK_MODULES([GDAL], [gdal >= 3.0], [],
   [AC_MSG_ERROR([GDAL (C API) not found: install libgdal-dev (Debian) or set PKG_CONFIG_PATH])])
 PKG_CHECK_MODULES([PROJ], [proj >= 6.0], [],
   [AC_MSG_ERROR([PROJ (for GeographicLib's geodesic.h) not found: install libproj-dev (Debian)])])
 PKG_CHECK_MODULES([OPENEXR], [OpenEXR >= 3.1], [],
   [AC_MSG_ERROR([OpenEXR >= 3.1 (C core, openexr.h) not found: install libopenexr-dev (Debian)])])
+# MBTiles, the web map tiles' file, is an SQLite database.
+PKG_CHECK_MODULES([SQLITE], [sqlite3], [],
+  [AC_MSG_ERROR([SQLite 3 (sqlite3.h, for MBTiles) not found: install libsqlite3-dev (Debian)])])
 
 # geodesic.h ships with PROJ; make sure it is really there.
 save_CPPFLAGS=$CPPFLAGS
@@ -86,6 +89,7 @@ AC_MSG_NOTICE([
   GDAL:       $GDAL_LIBS
   PROJ:       $PROJ_LIBS
   OpenEXR:    $OPENEXR_LIBS
+  SQLite:     $SQLITE_LIBS
   OpenMP:     ${OPENMP_CFLAGS:-no}
   sanitizers: ${SAN_FLAGS:-none}
 ])
