@@ -1,11 +1,14 @@
 # CLI and reference tests (tests/*.sh and their helper programs).
-check_PROGRAMS += tests/rastercmp tests/ref_exaggerated tests/zoomdem_tool
+check_PROGRAMS += tests/rastercmp tests/ref_exaggerated tests/zoomdem_tool \
+	tests/tiles_tool
 tests_rastercmp_SOURCES = tests/rastercmp.c
 tests_rastercmp_LDADD = $(GDAL_LIBS) -lm
 tests_ref_exaggerated_SOURCES = tests/ref_exaggerated.c
 tests_ref_exaggerated_LDADD = $(GDAL_LIBS) $(PROJ_LIBS) -lm
 tests_zoomdem_tool_SOURCES = tests/zoomdem_tool.c
 tests_zoomdem_tool_LDADD = $(CORE_LIBS)
+tests_tiles_tool_SOURCES = tests/tiles_tool.c
+tests_tiles_tool_LDADD = $(CORE_LIBS)
 
 CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_reference.sh tests/cli_explain.sh tests/cli_options.sh \
@@ -15,7 +18,7 @@ CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_ground.sh tests/cli_gdaldem.sh
 TESTS += $(CLI_TESTS)
 # The library's own tools against their peers (no exshade run).
-TOOL_TESTS = tests/cli_zoomdem.sh
+TOOL_TESTS = tests/cli_zoomdem.sh tests/cli_mbtiles.sh
 TESTS += $(TOOL_TESTS)
 EXTRA_DIST += $(CLI_TESTS) $(TOOL_TESTS) tests/lib.sh tests/tune_compare.py
 check_DATA = samples/radial-hill.tif

@@ -115,10 +115,15 @@ static int write_meta(struct mbtiles *mb, const struct mbtiles_meta *m)
 	if (sqlite3_prepare_v2(mb->db, "INSERT INTO metadata VALUES (?, ?)", -1,
 	                       &st, NULL) != SQLITE_OK)
 		return sql_error(mb->db, mb->tmp, "metadata not written");
-	const double *b = m->bounds;
+	const double *mb4 = m->bounds;
 	char bounds[160], center[120], zmin[16], zmax[16];
-	snprintf(bounds, sizeof bounds, "%.9f,%.9f,%.9f,%.9f", b[0], b[1], b[2],
-	         b[3]);
+	snprintf(bounds, sizeof bounds, "%.9f,%.9f,%.9f,%.9f", mb4[0], mb4[1],
+	         mb4[2], mb4[3]);
+	/* The centre from the bounds as written, so that a file made from
+	 * files (mbtiles_merge, which reads them back) has the same centre. */
+	double b[4];
+	if (sscanf(bounds, "%lf,%lf,%lf,%lf", &b[0], &b[1], &b[2], &b[3]) != 4)
+		memcpy(b, mb4, sizeof b);
 	snprintf(center, sizeof center, "%.9f,%.9f,%d", (b[0] + b[2]) / 2,
 	         (b[1] + b[3]) / 2, m->minzoom);
 	snprintf(zmin, sizeof zmin, "%d", m->minzoom);
