@@ -361,15 +361,16 @@ static float *read_window(struct zoomdem *zd, int z, int64_t x0, int64_t y0,
 	return out;
 }
 
-static void case_zoomdem_blocks(void)
+static void case_zoomdem_blocks(int epsg, double x0, double y0,
+                                const char *what)
 {
 	/* A UTM raster (the transform is not separable: every corner is
 	 * PROJ's) with holes, read as one window and again in pieces of
 	 * every size and offset, with 1-row source strips, and on 2
 	 * threads: the same bits. */
 	int w = 300, h = 260;
-	double gt[6] = { 480000, 30, 0, 5010000, 0, -30 };
-	GDALDatasetH ds = mem_dem(w, h, gt, 32633, 1);
+	double gt[6] = { x0, 30, 0, y0, 0, -30 };
+	GDALDatasetH ds = mem_dem(w, h, gt, epsg, 1);
 	struct zoomdem *a = zoomdem_new(ds, 1, 256, 0, 1);
 	struct zoomdem *b = zoomdem_new(ds, 1, 256, 64, 1);   /* 1-row strips */
 	struct zoomdem *c = zoomdem_new(ds, 1, 256, 0, 2);
@@ -434,9 +435,9 @@ static void case_zoomdem_blocks(void)
 	zoomdem_free(b);
 	zoomdem_free(c);
 	GDALClose(ds);
-	CASE_END("DEM(z) bit for bit: %ld random windows (1-300 px, 1-row strips, "
-	         "2 threads) equal the one window; outside the world NaN",
-	         pieces);
+	CASE_END("DEM(z) of %s bit for bit: %ld random windows (1-300 px, "
+	         "1-row strips, 2 threads) equal the one window; outside the "
+	         "world NaN", what, pieces);
 }
 
 static void case_errors(void)
@@ -470,7 +471,10 @@ int main(void)
 	case_mercator_rule();
 	case_gain();
 	case_zoomdem_reference();
-	case_zoomdem_blocks();
+	case_zoomdem_blocks(32633, 480000, 5010000, "UTM 33N");
+	/* NAD27 to WGS 84 has several candidate operations, which GDAL
+	 * chooses among by the mean of each batch of points. */
+	case_zoomdem_blocks(26717, 480000, 4010000, "NAD27 / UTM 17N");
 	case_errors();
 	return unit_exit();
 }

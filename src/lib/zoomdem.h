@@ -25,6 +25,10 @@
  * j): any window of the grid gives the same bits for the pixels it shares
  * with any other, whatever the blocks, their order or the process.
  *
+ * The corners are transformed in batches fixed on the global grid (64
+ * corners of one corner row): where the CRSs have several candidate
+ * operations, GDAL picks one per batch by the batch's mean point.
+ *
  * Memory: the DEM is read through GDAL in strips of its rows, at most
  * MEM bytes of floats at a time (one row at least), under each block of at
  * most ZOOMDEM_BLOCK x ZOOMDEM_BLOCK pixels of the window asked for, plus
@@ -44,12 +48,14 @@ struct zoomdem;
 
 /* DEM(z) of band BAND (1-based) of DS for tiles of TILE_SIZE pixels, the
  * source strips at most MEM bytes (0: ZOOMDEM_MEM_DEFAULT), the corners'
- * transforms and the sums on THREADS threads (OpenMP; 1 or less: the
- * calling thread only; the bits are the same whatever THREADS).  DS stays the
- * caller's and must outlive the result; it is read (GDALRasterIO) by
- * zoomdem_read, on the thread that calls it.  NULL with a message when the
- * band is missing or complex, the geotransform rotated, there is no CRS or
- * no transformation from EPSG:3857 to it. */
+ * transforms and the sums on THREADS threads (OpenMP, each with its own
+ * OGRCoordinateTransformation; 1 or less: the calling thread only; called
+ * from inside a parallel region, OpenMP's default of one active level runs
+ * it on that thread alone; the bits are the same whatever THREADS).  DS
+ * stays the caller's and must outlive the result; it is read
+ * (GDALRasterIO) by zoomdem_read, on the thread that calls it.  NULL with
+ * a message when the band is missing or complex, the geotransform
+ * rotated, there is no CRS or no transformation from EPSG:3857 to it. */
 struct zoomdem *zoomdem_new(GDALDatasetH ds, int band, int tile_size,
                             size_t mem, int threads);
 void zoomdem_free(struct zoomdem *zd);
