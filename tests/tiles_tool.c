@@ -26,11 +26,11 @@
 #include <ogr_srs_api.h>
 
 #include "exshade.h"
-#include "lib/mbtiles.h"
-#include "lib/tileimage.h"
-#include "lib/tileout.h"
-#include "lib/webmerc.h"
-#include "lib/zoomdem.h"
+#include "mbtiles.h"
+#include "tileimage.h"
+#include "tileout.h"
+#include "webmerc.h"
+#include "zoomdem.h"
 
 static int usage(void)
 {

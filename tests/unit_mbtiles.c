@@ -16,10 +16,10 @@
 #include <sqlite3.h>
 
 #include "exshade.h"
-#include "lib/mbtiles.h"
-#include "lib/tileimage.h"
-#include "lib/tileout.h"
-#include "lib/xyzdir.h"
+#include "mbtiles.h"
+#include "tileimage.h"
+#include "tileout.h"
+#include "xyzdir.h"
 #include "unit.h"
 
 static char dir[256];

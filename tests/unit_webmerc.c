@@ -12,8 +12,8 @@
 #include <ogr_srs_api.h>
 
 #include "exshade.h"
-#include "lib/webmerc.h"
-#include "lib/zoomdem.h"
+#include "webmerc.h"
+#include "zoomdem.h"
 #include "spacing.h"
 #include "unit.h"
 

@@ -25,8 +25,8 @@
 #include <ogr_srs_api.h>
 
 #include "exshade.h"
-#include "lib/webmerc.h"
-#include "lib/zoomdem.h"
+#include "webmerc.h"
+#include "zoomdem.h"
 
 static int usage(void)
 {
