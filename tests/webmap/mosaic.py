@@ -204,6 +204,8 @@ def cmd_compare(args):
     what = "%d x %d at z%d, %d tiles present, %d missing" % (
         w, h, z, used["present"], used["missing"])
     text = differences(got, want)
+    if used["present"] == 0:   # equal backgrounds would prove nothing
+        text = "no tile file in the view (%s)" % text
     print("%s - screenshot = mosaic, pixel for pixel (%s): %s" % (
         "ok" if text == "equal" else "FAIL", what, text))
     status |= text != "equal"
