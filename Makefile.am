@@ -78,6 +78,7 @@ bench: all $(check_PROGRAMS)
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
 	tests/bench/tune tests/bench/targets tests/bench/machine.sh tests/bench/ground tests/bench/bitexact \
+	tests/bench/tiles \
 	doc/pictures.sh doc/tables.sh doc/tint-jacksboro.txt
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about
