@@ -41,7 +41,8 @@ libexshade_a_SOURCES = \
 	src/lib/timing.h src/lib/timing.c \
 	src/lib/webmerc.h src/lib/webmerc.c src/lib/zoomdem.h src/lib/zoomdem.c \
 	src/lib/tileimage.h src/lib/tileimage.c src/lib/mbtiles.h src/lib/mbtiles.c \
-	src/lib/xyzdir.h src/lib/xyzdir.c src/lib/tileout.h src/lib/tileout.c
+	src/lib/xyzdir.h src/lib/xyzdir.c src/lib/tileout.h src/lib/tileout.c \
+	src/lib/tileblocks.h src/lib/tileblocks.c src/lib/tilecut.h src/lib/tilecut.c
 
 # The command line front end (src/cli): the only code that prints.
 bin_PROGRAMS = exshade
@@ -50,7 +51,8 @@ exshade_SOURCES = src/cli/main.c src/cli/opt.h src/cli/opt.c \
 	src/cli/opt_table.h src/cli/opt_table.c src/cli/opt_value.c \
 	src/cli/msg.h src/cli/msg.c \
 	src/cli/explain.h src/cli/explain.c src/cli/colours.h src/cli/colours.c \
-	src/cli/tune.h src/cli/tune.c
+	src/cli/tune.h src/cli/tune.c src/cli/job.h src/cli/job.c \
+	src/cli/interrupt.h src/cli/interrupt.c src/cli/pyramid.h src/cli/pyramid.c
 nodist_exshade_SOURCES = src/cli/tune_files.c
 exshade_LDADD = $(CORE_LIBS)
 

@@ -15,12 +15,14 @@ CLI_TESTS = tests/cli_errors.sh tests/cli_lambert.sh tests/cli_georef.sh \
 	tests/cli_tiles.sh tests/cli_pipes.sh tests/cli_hard.sh tests/cli_accuracy.sh \
 	tests/cli_colour.sh tests/cli_peers.sh tests/cli_extensions.sh \
 	tests/cli_curvature.sh tests/cli_tune.sh tests/cli_threaded.sh \
-	tests/cli_ground.sh tests/cli_gdaldem.sh tests/cli_webmap.sh
+	tests/cli_ground.sh tests/cli_gdaldem.sh tests/cli_webmap.sh \
+	tests/cli_pyramid.sh
 TESTS += $(CLI_TESTS)
 # The library's own tools against their peers (no exshade run).
 TOOL_TESTS = tests/cli_zoomdem.sh tests/cli_mbtiles.sh
 TESTS += $(TOOL_TESTS)
 EXTRA_DIST += $(CLI_TESTS) $(TOOL_TESTS) tests/lib.sh tests/tune_compare.py \
+	tests/tilecmp.py \
 	tests/webmap/README.md tests/webmap/map.html tests/webmap/mosaic.py \
 	tests/webmap/shot.py
 check_DATA = samples/radial-hill.tif

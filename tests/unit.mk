@@ -1,7 +1,7 @@
 # Unit tests of the pure parts of the core (tests/unit_*.c).
 UNIT_TESTS = tests/unit_normals tests/unit_spacing tests/unit_shade \
 	tests/unit_render tests/unit_colormap tests/unit_exr tests/unit_compose \
-	tests/unit_team tests/unit_webmerc tests/unit_mbtiles
+	tests/unit_team tests/unit_webmerc tests/unit_mbtiles tests/unit_tilecut
 TESTS += $(UNIT_TESTS)
 check_PROGRAMS += $(UNIT_TESTS)
 
@@ -25,3 +25,5 @@ tests_unit_webmerc_SOURCES = tests/unit_webmerc.c tests/unit.h
 tests_unit_webmerc_LDADD = $(CORE_LIBS)
 tests_unit_mbtiles_SOURCES = tests/unit_mbtiles.c tests/unit.h
 tests_unit_mbtiles_LDADD = $(CORE_LIBS)
+tests_unit_tilecut_SOURCES = tests/unit_tilecut.c tests/unit.h
+tests_unit_tilecut_LDADD = $(CORE_LIBS)

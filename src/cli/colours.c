@@ -63,28 +63,37 @@ static struct colormap2d *load_2d(const char *arg)
 	return colormap2d_read(arg);
 }
 
-int colours_load(const struct options *o, struct dem *d, struct colours *c)
+bool colours_need_range(const struct options *o)
+{
+	return o->tint && file_has_percent(o->tint);
+}
+
+int colours_load_range(const struct options *o, const double range[2],
+                       struct colours *c)
 {
 	memset(c, 0, sizeof *c);
 	if (o->colormap && !(c->map = load_1d(o->colormap, o->gamma)))
 		goto fail;
 	if (o->colormap2d && !(c->map2d = load_2d(o->colormap2d)))
 		goto fail;
-	if (o->tint) {
-		double lo = 0, hi = 0;
-		bool range = false;
-		if (file_has_percent(o->tint)) {
-			if (dem_range(d, &lo, &hi) < 0)
-				goto fail;
-			range = true;
-		}
-		if (!(c->tint = colormap_read(o->tint, range, lo, hi)))
-			goto fail;
-	}
+	if (o->tint && !(c->tint = colormap_read(o->tint, range != NULL,
+	                                         range ? range[0] : 0,
+	                                         range ? range[1] : 0)))
+		goto fail;
 	return 0;
 fail:
 	colours_free(c);
 	return -1;
+}
+
+int colours_load(const struct options *o, struct dem *d, struct colours *c)
+{
+	double range[2] = { 0, 0 };
+	bool need = colours_need_range(o);
+	memset(c, 0, sizeof *c);
+	if (need && dem_range(d, &range[0], &range[1]) < 0)
+		return -1;
+	return colours_load_range(o, need ? range : NULL, c);
 }
 
 void colours_free(struct colours *c)

@@ -118,18 +118,27 @@ static const char *heights_how(const struct spacing *sp, const char *unit,
 	return buf;
 }
 
-void explain_print(const struct options *o, const struct dem *d,
-                   const struct spacing *sp, const struct render_job *job,
-                   bool scales_from_size, const struct compose *k,
-                   const struct output_band *bands, int nbands)
+/* The input's lines. */
+static void explain_input(const struct options *o, const struct dem *d)
 {
 	char buf[512];
-	double lo, hi;
 	printf("input      %s: %d x %d, band %d, %s", o->input, d->width,
 	       d->height, d->band_index, GDALGetDataTypeName(d->type));
 	if (d->has_nodata)
 		printf(", nodata %.10g", d->nodata);
 	printf("\ncrs        %s\n", dem_crs_name(d, buf, sizeof buf));
+}
+
+/* The render's lines: spacing, heights, method, passes, bands, tiles and
+ * memory; D's band unit. */
+static void explain_render(const struct options *o, const struct dem *d,
+                           const struct spacing *sp,
+                           const struct render_job *job,
+                           bool scales_from_size, const struct compose *k,
+                           const struct output_band *bands, int nbands)
+{
+	char buf[512];
+	double lo, hi;
 	printf("spacing    %s\n", spacing_how(sp, buf, sizeof buf));
 	spacing_range(sp, sp->dx, &lo, &hi);
 	printf("  dx       %.6g to %.6g\n", lo, hi);
@@ -239,16 +248,92 @@ void explain_print(const struct options *o, const struct dem *d,
 	render_plan(job, &t);
 	int ww = job->ww ? job->ww : job->w, wh = job->ww ? job->wh : job->h;
 	if (ww != job->w || wh != job->h)
-		printf("window     %d %d %d %d (pixels of the input)\n", job->wx0,
-		       job->wy0, ww, wh);
+		printf("window     %d %d %d %d (pixels of %s)\n", job->wx0,
+		       job->wy0, ww, wh, o->tiles ? "DEM(z)" : "the input");
 	printf("tiles      %d x %d of %d x %d, halo %d px, regions %d x %d\n",
 	       t.nx, t.ny, t.tw, t.th, t.halo, t.rw, t.rh);
+	if (o->tiles || o->list_blocks)
+		return;
 	printf("memory     about %.1f MiB for tiles and %.1f MiB of GDAL block "
 	       "cache (--mem-limit %.0f MiB)\n", t.peak / (1024.0 * 1024.0),
 	       opt_render_cache(o->mem_limit) / (1024.0 * 1024.0),
 	       o->mem_limit / (1024.0 * 1024.0));
+}
+
+void explain_print(const struct options *o, const struct dem *d,
+                   const struct spacing *sp, const struct render_job *job,
+                   bool scales_from_size, const struct compose *k,
+                   const struct output_band *bands, int nbands)
+{
+	explain_input(o, d);
+	explain_render(o, d, sp, job, scales_from_size, k, bands, nbands);
 	if (o->output)
 		printf("output     %s: %s, %s\n", o->output, o->format,
 		       GDALGetDataTypeName(output_is_exr(o->format) ? GDT_Float32
 		                                                    : o->type));
+}
+
+void explain_pyramid(const struct options *o, const struct dem *d,
+                     const struct explain_pyramid *p,
+                     const struct spacing *sp, const struct render_job *job,
+                     bool scales_from_size, const struct compose *k,
+                     const struct output_band *bands, int nbands)
+{
+	const double mib = 1024.0 * 1024.0;
+	explain_input(o, d);
+	printf("pyramid    Web Mercator (EPSG:3857) tiles of %d px, every zoom "
+	       "rendered from DEM(z), the DEM averaged onto its grid\n",
+	       p->tile_size);
+	printf("  bounds   %.6f to %.6f E, %.6f to %.6f N (WGS 84)\n", p->west,
+	       p->east, p->south, p->north);
+	printf("  native   zoom %d: the largest z with res(z) cos(%.4f) >= %.6g m, "
+	       "the ground pixel at the centre\n", p->zn, p->lat_c, p->ground);
+	printf("  zooms    %d-%d%s\n", p->zmin, p->zmax,
+	       o->has_zoom ? " (--zoom)"
+	                   : " (default: the native zoom down to the one where "
+	                     "the DEM fits in a tile)");
+	printf("  z factor -z %g times E^(%d - z) below zoom %d, E = %.10g%s\n",
+	       o->zfactor, p->zn, p->zn, p->e,
+	       o->has_zoom_exaggeration ? " (--zoom-exaggeration)"
+	                                : " (2^0.3, MapLibre's gain per zoom)");
+	printf("  zoom  res m/px  tiles x         tiles y          tiles  "
+	       "DEM(z) px        gain       b  halo  render tiles     blocks\n");
+	long long all = 0, blocks = 0;
+	double peak = 0;
+	for (int i = 0; i < p->nzooms; i++) {
+		const struct explain_zoom *z = &p->zooms[i];
+		long long n = (z->wx1 - z->wx0 + 1) * (z->wy1 - z->wy0 + 1);
+		char tx[40], ty[40], rt[40], px[40];
+		snprintf(tx, sizeof tx, "%lld-%lld", z->wx0, z->wx1);
+		snprintf(ty, sizeof ty, "%lld-%lld", z->wy0, z->wy1);
+		snprintf(px, sizeof px, "%d x %d", z->w, z->h);
+		snprintf(rt, sizeof rt, "%d x %d of %d", z->plan.nx, z->plan.ny,
+		         z->plan.tw);
+		printf("  %4d  %8.3f  %-14s  %-15s  %5lld  %-15s  %7.4f  %4d  %4d  "
+		       "%-15s  %6lld\n", z->z, z->res, tx, ty, n, px, z->gain, z->b,
+		       z->plan.halo, rt, z->blocks);
+		all += n;
+		blocks += z->blocks;
+		peak = z->plan.peak > peak ? z->plan.peak : peak;
+	}
+	printf("  tiles    %lld at most (no tile is written for empty ground)%s\n",
+	       all, p->block ? ", of --block's range" : "");
+	printf("blocks     %lld jobs of at most %d x %d tiles (--list-blocks "
+	       "prints them)\n", blocks, p->block_side, p->block_side);
+	if (job) {
+		printf("render     of zoom %d (the deepest), as of every zoom with "
+		       "its own size:\n", p->zmax);
+		explain_render(o, d, sp, job, scales_from_size, k, bands, nbands);
+	}
+	printf("memory     about %.1f MiB for the largest zoom's render tiles "
+	       "and rows of tiles, %.1f MiB for DEM(z)'s strips, %.1f MiB of "
+	       "GDAL block cache (--mem-limit %.0f MiB)\n", peak / mib,
+	       p->strips / mib, opt_render_cache(o->mem_limit) / mib,
+	       o->mem_limit / mib);
+	if (o->output)
+		printf("output     %s: %s of %s tiles%s\n", o->output,
+		       p->mbtiles ? "an MBTiles 1.3 file" : "an XYZ folder "
+		                                            "{z}/{x}/{y}",
+		       p->format, p->mbtiles ? ", written under a temporary name "
+		                               "and renamed when complete" : "");
 }

@@ -1,6 +1,5 @@
 /* main.c - exshade: exaggerated shaded relief from a DEM. */
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,11 +19,14 @@
 #include "dem.h"
 #include "exshade.h"
 #include "explain.h"
+#include "interrupt.h"
+#include "job.h"
 #include "msg.h"
 #include "opt.h"
 #include "output.h"
 #include "overview.h"
 #include "plan.h"
+#include "pyramid.h"
 #include "render.h"
 #include "spacing.h"
 #include "timing.h"
@@ -39,39 +41,13 @@ static int same_file(const char *a, const char *b)
 	return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-/* Interrupted (Ctrl-C, kill): remove the temporary OUTPUT, then die of
- * the same signal.  Only async-signal-safe calls here. */
-static char temp_path[4096], stage_path[4096];
-
-/* The steepest |slope| real terrain has, with margin (see the warning). */
-#define STEEPEST_TERRAIN 100.0
-
-static void on_signal(int sig)
-{
-	if (temp_path[0])
-		unlink(temp_path);
-	if (stage_path[0])
-		unlink(stage_path);
-	signal(sig, SIG_DFL);
-	raise(sig);
-}
-
-static void remove_temp_on_signal(const char *path, const char *stage)
-{
-	snprintf(temp_path, sizeof temp_path, "%s", path ? path : "");
-	snprintf(stage_path, sizeof stage_path, "%s", stage ? stage : "");
-	signal(SIGINT, on_signal);
-	signal(SIGTERM, on_signal);
-	signal(SIGHUP, on_signal);
-}
-
-/* The --tune page's temporary file, for the same handler. */
+/* The --tune page's temporary file, for the signal handler. */
 static void tune_temp(const char *path)
 {
 	if (path)
-		remove_temp_on_signal(path, NULL);
+		interrupt_remove(path, NULL);
 	else
-		temp_path[0] = '\0';
+		interrupt_clear();
 }
 
 /* The output grid (-outsize, -tr): OW x OH pixels over the window,
@@ -231,114 +207,6 @@ static int window(const struct options *o, const struct dem *d, int win[4])
 	return 0;
 }
 
-/* The smoothing's ground (method.md 3b): the widths round on the
- * ground, from the whole raster's spacing, and sigma1 in pixels of its
- * reference spacing (--sigma in ground units divided by it). */
-static int make_ground(const struct options *o, const struct dem *d,
-                       const struct spacing *sp, struct ground *gr,
-                       double *sigma1)
-{
-	ground_init(gr, d->width, d->height, sp->fx, sp->fy);
-	*sigma1 = o->sigma_unit > 0 ? o->sigma * o->sigma_unit / sp->ref
-	                            : o->sigma;
-	if (!(*sigma1 > 0 && *sigma1 <= 1e6)) {
-		error_set("--sigma %g%s is %g pixels of %g m: out of range "
-		          "(greater than 0, at most 1e6 pixels)", o->sigma,
-		          o->sigma_suffix, *sigma1, sp->ref);
-		return -1;
-	}
-	return 0;
-}
-
-static void make_job(const struct options *o, struct dem *d,
-                     const struct spacing *sp, const struct ground *gr,
-                     double sigma1, const int win[4], struct render_job *job)
-{
-	memset(job, 0, sizeof *job);
-	job->w = d->width;
-	job->h = d->height;
-	job->dx = sp->dx;
-	job->dy = sp->dy;
-	job->zfactor = o->zfactor * sp->zunit;   /* heights in metres */
-	job->zt = o->zt;
-	job->method = shade_find(o->method);
-	job->smooth = smooth_find(o->smooth);
-	job->sigma1 = sigma1;
-	job->ground = ground_square(gr) ? NULL : gr;
-	job->read = reader;
-	job->read_data = d;
-	job->wx0 = win[0];
-	job->wy0 = win[1];
-	job->ww = win[2];
-	job->wh = win[3];
-	/* GDAL's block cache (its largest share, opt_copy_cache) and the
-	 * process itself (libraries, about 64 MiB) come out of the same
-	 * budget. */
-	job->mem_limit = o->mem_limit - opt_copy_cache(o->mem_limit) -
-	                 64.0 * 1024 * 1024;
-	if (job->mem_limit < o->mem_limit / 2) /* small limits: tiles first */
-		job->mem_limit = o->mem_limit / 2;
-	job->block_sink = block_sink;
-	job->block_flush = block_flush;
-	job->holes = d->has_nodata;
-	struct shade_params *p = &job->shade;
-	shade_light(o->azimuth, o->altitude, p->l);
-	p->a = o->exaggeration;
-	p->eps = 1e-3;
-	if (sp->kind == SPACING_SCALE || sp->kind == SPACING_NONE)
-		p->aspect_x = sp->dx[0] / sp->dy[0];   /* gdaldem's -igor aspect */
-	/* The default b from the raster's ground size, in reference pixels
-	 * (exactly W and H where the centre row's pixels are square). */
-	int rc = d->height / 2;
-	p->b = o->scales ? o->scales
-	                 : plan_default_scales(d->width * (sp->dx[rc] / sp->ref),
-	                                       d->height * (sp->dy[rc] / sp->ref),
-	                                       sigma1);
-	plan_weights(p->b, sigma1, o->power, o->contrast, p->k);
-	job->lights = o->colormap2d ? 2 : 1;
-	job->shade2 = job->shade;
-	shade_light(o->azimuth2, o->altitude, job->shade2.l);
-	job->heights = o->tint != NULL;
-	job->layers = o->layers;
-	job->principal = o->principal;
-}
-
-/* Attention (--focus): the focus in raster pixels, and how distances are
- * measured (attention.h). */
-static void make_attention(const struct options *o, const struct dem *d,
-                           const struct spacing *sp, struct attention *a)
-{
-	memset(a, 0, sizeof *a);
-	const double *gt = d->gt;
-	a->fx = (o->focus[0] - gt[0]) / gt[1];
-	a->fy = (o->focus[1] - gt[3]) / gt[5];
-	a->geographic = sp->kind == SPACING_GEOGRAPHIC;
-	memcpy(a->gt, gt, sizeof a->gt);
-	a->sphere = sp->a * (1.0 - sp->f / 3.0);
-	a->dx = sp->dx[0];
-	a->dy = sp->dy[0];
-	double side = d->width < d->height ? d->width * sp->dx[d->height / 2]
-	                                   : d->height * sp->dy[d->height / 2];
-	a->radius = o->focus_radius > 0 ? o->focus_radius : side / 4;
-}
-
-/* The composer of the job's planes (compose.h), for the maps in C. */
-static void make_compose(const struct options *o, const struct render_job *job,
-                         const struct colours *c, struct compose *k)
-{
-	memset(k, 0, sizeof *k);
-	k->map = c->map;
-	k->map2d = c->map2d;
-	k->tint = c->tint;
-	k->blend = (enum compose_blend)o->blend;
-	k->alpha = o->alpha;
-	int n = job->lights == 2 ? 2 : 1;
-	k->plane_c2 = 1;
-	k->plane_z = job->heights ? n++ : -1;
-	k->plane_extra = n;
-	k->extra = render_planes(job) - n;
-}
-
 /* INPUT "-": standard input, read whole into GDAL's memory file system
  * (GDAL's /vsistdin/ can seek only within its first megabyte, and most
  * formats seek). */
@@ -476,6 +344,13 @@ static int run(const struct options *o)
 		          o->output);
 		goto fail;
 	}
+	/* A web tile pyramid, its jobs or its plan (pyramid.c). */
+	if (o->tiles || o->list_blocks) {
+		if (pyramid_run(o, d, &ticks) < 0)
+			goto fail;
+		status = EXIT_OK;
+		goto done;
+	}
 	/* Written beside OUTPUT then renamed onto it: a device or a folder
 	 * there would be replaced, not written to. */
 	struct stat st;
@@ -502,17 +377,22 @@ static int run(const struct options *o)
 		            "metres (give -s to set the scale)", o->input, d->unit);
 	struct ground ground;
 	double sigma1;
-	if (make_ground(o, d, sp, &ground, &sigma1) < 0)
+	if (job_ground(o, d->width, d->height, sp, &ground, &sigma1) < 0)
 		goto fail;
-	make_job(o, d, sp, &ground, sigma1, win, &job);
+	job_make(o, d->width, d->height, sp, &ground, sigma1, win, &job);
+	job.read = reader;
+	job.read_data = d;
+	job.holes = d->has_nodata;
+	job.block_sink = block_sink;
+	job.block_flush = block_flush;
 	struct attention attention;
 	if (o->has_focus) {
-		make_attention(o, d, sp, &attention);
+		job_attention(o, d->gt, d->width, d->height, sp, &attention);
 		job.attention = &attention;
 	}
 	if (colours_load(o, d, &colours) < 0)
 		goto fail;
-	make_compose(o, &job, &colours, &compose);
+	job_compose(o, &job, &colours, o->alpha, &compose);
 	make_names(o, &job, &names);
 	int nbands = compose_bands(&compose);
 	struct output_band bands[3 + 1 + 2 * (XS_MAX_SCALES + 1)];
@@ -571,7 +451,7 @@ static int run(const struct options *o)
 	if (!(out = output_open(&spec)))
 		goto fail;
 	sink = (struct sink){ &compose, out, NULL, 0, nbands };
-	remove_temp_on_signal(output_temp_path(out), output_stage_path(out));
+	interrupt_remove(output_temp_path(out), output_stage_path(out));
 	output_blocks(out, &job.align_w, &job.align_h);
 	/* Tiles must all carry the weight channel if any cell is nodata. */
 	double t0 = timing_now();
@@ -586,7 +466,7 @@ static int run(const struct options *o)
 	 * terrain around.  The render stops at the first tile that has one
 	 * and is made again with the reference. */
 	if (job.method->multiscale && strcmp(job.smooth->name, "exact") != 0)
-		job.steep_limit = STEEPEST_TERRAIN;
+		job.steep_limit = JOB_STEEPEST_TERRAIN;
 	struct tiles plan;
 	render_plan(&job, &plan);
 	if (job.mem_limit > 0 && plan.peak > job.mem_limit)
@@ -603,7 +483,7 @@ static int run(const struct options *o)
 		if (!(out = output_open(&spec)))
 			goto fail;
 		sink.out = out;
-		remove_temp_on_signal(output_temp_path(out), output_stage_path(out));
+		interrupt_remove(output_temp_path(out), output_stage_path(out));
 		job.smooth = smooth_find("exact");
 		job.steep_limit = 0;
 	}
@@ -614,7 +494,7 @@ static int run(const struct options *o)
 	t0 = timing_now();
 	int rc = output_commit(o2);
 	timing_add(TIMING_WRITE, t0);
-	temp_path[0] = stage_path[0] = '\0';
+	interrupt_clear();
 	if (rc < 0)
 		goto fail;
 	status = EXIT_OK;
@@ -666,7 +546,7 @@ int main(int argc, char **argv)
 	if (getenv("EXSHADE_TIMES"))
 		timing_start();
 	double t0 = timing_now();
-	int status = run(&o);
+	int status = o.merge ? pyramid_merge(&o) : run(&o);
 	if (timing_on)
 		msg_times(timing_now() - t0);
 	opt_free(&o);

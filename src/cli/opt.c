@@ -63,6 +63,9 @@ static void defaults(struct options *o)
 	o->gamma = 2.2;
 	o->blend = COMPOSE_MULTIPLY;
 	o->tune_size = 1024;
+	o->tile_size = 256;
+	o->tile_format = "png";
+	o->zoom_exaggeration = 1.2311444133449163;   /* 2^0.3 */
 }
 
 /* gdaldem's -combined, -multidirectional, -igor (or --variant) choose
@@ -179,6 +182,93 @@ static int check_combinations(const struct options *o)
 	return 0;
 }
 
+/* The options of a raster render that a web tile pyramid has no use
+ * for (its tiles are 8-bit PNG or WebP of whole zooms), by whether one
+ * was given. */
+static const char *raster_only(const struct options *o)
+{
+	if (o->has_format)
+		return "-of";
+	if (o->create_options)
+		return "-co";
+	if (o->has_type && o->type != GDT_Byte)
+		return "-ot";
+	if (o->has_srcwin)
+		return "-srcwin";
+	if (o->has_projwin)
+		return "-projwin";
+	if (o->has_outsize)
+		return "-outsize";
+	if (o->has_tr)
+		return "-tr";
+	if (o->layers)
+		return "--layers";
+	if (o->tune)
+		return "--tune";
+	if (o->has_focus)
+		return "--focus";
+	return NULL;
+}
+
+/* The pyramid's options (method.md 13), checked once all are read. */
+static int check_tiles(const struct options *o)
+{
+	bool pyramid = o->tiles || o->list_blocks;
+	const char *tile_only = o->has_zoom ? "--zoom"
+	                      : o->has_tile_size ? "--tile-size"
+	                      : o->has_tile_format ? "--tile-format"
+	                      : o->has_zoom_exaggeration ? "--zoom-exaggeration"
+	                      : o->tile_name ? "--tile-name" : NULL;
+	if (!pyramid && tile_only) {
+		error_set("%s: applies only with --tiles (or --list-blocks)",
+		          tile_only);
+		return -1;
+	}
+	if (o->has_block && !o->tiles) {
+		error_set("--block: renders one job of a pyramid; give --tiles too");
+		return -1;
+	}
+	if (o->has_block && o->list_blocks) {
+		error_set("--block and --list-blocks: choose one");
+		return -1;
+	}
+	if (!pyramid)
+		return 0;
+	const char *r = raster_only(o);
+	if (r) {
+		error_set("%s: not with %s (a pyramid's tiles are 8-bit %s of "
+		          "whole zooms%s)", r, o->tiles ? "--tiles" : "--list-blocks",
+		          "PNG or WebP", strcmp(r, "--focus") == 0
+		              ? "; attention is for a single raster" : "");
+		return -1;
+	}
+	if (o->output && strcmp(o->output, "-") == 0 && !o->list_blocks) {
+		error_set("--tiles: OUTPUT is an MBTiles file (.mbtiles) or a "
+		          "folder, not standard output");
+		return -1;
+	}
+	return 0;
+}
+
+/* --merge: parts in, one MBTiles file out, nothing else. */
+static int check_merge(const struct options *o)
+{
+	if (o->tiles || o->list_blocks || o->explain || o->tune) {
+		error_set("--merge: joins parts only (not with %s)",
+		          o->tiles ? "--tiles" : o->list_blocks ? "--list-blocks"
+		          : o->explain ? "--explain" : "--tune");
+		return -1;
+	}
+	size_t n = strlen(o->merge), k = strlen(".mbtiles");
+	if (!(n > k && strcasecmp(o->merge + n - k, ".mbtiles") == 0)) {
+		error_set("--merge %s: OUT must be an MBTiles file (.mbtiles); the "
+		          "parts of an XYZ folder are joined by copying them into one "
+		          "(cp -r, rsync)", o->merge);
+		return -1;
+	}
+	return 0;
+}
+
 /* How many values an option takes, when more than one (gdal_translate's
  * and gdalwarp's habit), else 0. */
 static int option_values(const char *a)
@@ -191,6 +281,8 @@ static int option_values(const char *a)
 		return 4;
 	if (strcmp(a, "outsize") == 0 || strcmp(a, "tr") == 0)
 		return 2;
+	if (strcmp(a, "block") == 0)
+		return 5;
 	return 0;
 }
 
@@ -331,7 +423,27 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 		}
 	}
 	int rest = argc - optind;
-	if (rest != 2 && !(o->explain && rest == 1)) {
+	if (o->merge) {
+		if (rest < 1) {
+			msg_error("--merge %s: no PARTS; usage: exshade --merge "
+			          "OUT.mbtiles PARTS...", o->merge);
+			return OPT_EXIT_USAGE;
+		}
+		o->parts = argv + optind;
+		o->nparts = rest;
+		if (check_merge(o) < 0) {
+			msg_error("%s", error_message());
+			return OPT_EXIT_USAGE;
+		}
+		return OPT_RUN;
+	}
+	if (o->list_blocks && rest != 1) {
+		msg_error("--list-blocks: %s; usage: exshade --list-blocks "
+		          "[OPTION]... INPUT", rest < 1 ? "INPUT is required"
+		                                        : "INPUT only, no OUTPUT");
+		return OPT_EXIT_USAGE;
+	}
+	if (rest != 2 && !((o->explain || o->list_blocks) && rest == 1)) {
 		msg_error("%s; usage: exshade [OPTION]... INPUT OUTPUT "
 		          "(try 'exshade --help')",
 		          rest < 2 ? "INPUT and OUTPUT are required"
@@ -340,9 +452,10 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 	}
 	o->input = argv[optind];
 	o->output = rest == 2 ? argv[optind + 1] : NULL;
-	if (!o->has_format && !o->tune && o->output)
+	if (!o->has_format && !o->tune && !o->tiles && o->output)
 		o->format = format_for(o->output);
-	if (resolve_variant(o) < 0 || check_combinations(o) < 0) {
+	if (resolve_variant(o) < 0 || check_combinations(o) < 0 ||
+	    check_tiles(o) < 0) {
 		msg_error("%s", error_message());
 		return OPT_EXIT_USAGE;
 	}

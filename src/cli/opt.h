@@ -53,6 +53,23 @@ struct options {
 	bool has_outsize, has_tr;
 	int outsize[2];             /* W H, one may be 0 */
 	double tr[2];               /* XRES YRES, CRS units */
+	/* web tile pyramids (method.md 13) */
+	bool tiles;                 /* --tiles: OUTPUT is a pyramid */
+	bool has_zoom;
+	int zoom[2];                /* --zoom MIN-MAX */
+	int tile_size;              /* --tile-size: 256 or 512 */
+	bool has_tile_size;
+	const char *tile_format;    /* --tile-format: "png" or "webp" */
+	bool has_tile_format;
+	double zoom_exaggeration;   /* E: the z factor's gain per zoom */
+	bool has_zoom_exaggeration;
+	const char *tile_name;      /* --tile-name; NULL: INPUT's name */
+	bool list_blocks;           /* --list-blocks: print the jobs */
+	bool has_block;
+	long long block[5];         /* --block Z X0 Y0 X1 Y1 */
+	const char *merge;          /* --merge OUT: the operands are parts */
+	char **parts;               /* --merge's parts (in argv) */
+	int nparts;
 	char **joined;              /* argv with window values joined (owned) */
 	char **joined_values;       /* the joined strings in it (owned) */
 };

@@ -13,6 +13,7 @@
 #include "opt_table.h"
 #include "shade.h"
 #include "smooth.h"
+#include "webmerc.h"
 
 /* The gain and the contrast multiply float terms: beyond this, a term
  * of 0 would become inf * 0. */
@@ -324,6 +325,82 @@ static int take_focus(const struct opt_entry *e, const char *label,
 	return 0;
 }
 
+/* --zoom MIN-MAX, or Z alone (MIN = MAX = Z), zooms 0 to 30. */
+static int take_zoom(const struct opt_entry *e, const char *label,
+                     const char *arg, struct options *o)
+{
+	const char *dash = strchr(arg, '-');
+	char a[32];
+	if (dash == arg || (dash && (size_t)(dash - arg) >= sizeof a)) {
+		error_set("--zoom: '%s' is not MIN-MAX (two zooms, 0 to %d)", arg,
+		          WEBMERC_MAX_ZOOM);
+		return -1;
+	}
+	snprintf(a, sizeof a, "%.*s", dash ? (int)(dash - arg) : (int)strlen(arg),
+	         arg);
+	if (opt_integer("--zoom", a, 0, WEBMERC_MAX_ZOOM, &o->zoom[0]) < 0 ||
+	    opt_integer("--zoom", dash ? dash + 1 : a, 0, WEBMERC_MAX_ZOOM,
+	                &o->zoom[1]) < 0)
+		return -1;
+	if (o->zoom[0] > o->zoom[1]) {
+		error_set("--zoom %s: MIN %d is above MAX %d", arg, o->zoom[0],
+		          o->zoom[1]);
+		return -1;
+	}
+	return 0;
+}
+
+static int take_tile_size(const struct opt_entry *e, const char *label,
+                          const char *arg, struct options *o)
+{
+	if (strcmp(arg, "256") == 0)
+		o->tile_size = 256;
+	else if (strcmp(arg, "512") == 0)
+		o->tile_size = 512;
+	else {
+		error_set("--tile-size: '%s' is not 256 or 512", arg);
+		return -1;
+	}
+	return 0;
+}
+
+static int take_tile_format(const struct opt_entry *e, const char *label,
+                            const char *arg, struct options *o)
+{
+	if (strcmp(arg, "png") != 0 && strcmp(arg, "webp") != 0) {
+		error_set("--tile-format: '%s' is not png or webp", arg);
+		return -1;
+	}
+	o->tile_format = arg;
+	return 0;
+}
+
+/* --block Z X0 Y0 X1 Y1 (joined "Z,X0,Y0,X1,Y1" by the parser): a zoom
+ * and an inclusive range of its tiles. */
+static int take_block(const struct opt_entry *e, const char *label,
+                      const char *arg, struct options *o)
+{
+	double v[5];
+	if (opt_numbers("--block", arg, 5, v) < 0)
+		return -1;
+	for (int i = 0; i < 5; i++) {
+		double top = i == 0 ? WEBMERC_MAX_ZOOM : ldexp(1.0, WEBMERC_MAX_ZOOM) - 1;
+		if (v[i] != floor(v[i]) || v[i] < 0 || v[i] > top) {
+			error_set("--block: %g is not a %s (0 to %.0f)", v[i],
+			          i == 0 ? "zoom" : "tile index", top);
+			return -1;
+		}
+		o->block[i] = (long long)v[i];
+	}
+	if (o->block[1] > o->block[3] || o->block[2] > o->block[4]) {
+		error_set("--block: tiles %lld-%lld x %lld-%lld: X0 Y0 is not the "
+		          "top-left of X1 Y1", o->block[1], o->block[3], o->block[2],
+		          o->block[4]);
+		return -1;
+	}
+	return 0;
+}
+
 /* One table: getopt's names, the help text and the man page's order. */
 const struct opt_entry opt_table[] = {
 	{ "Shading", "-m, --method", "NAME",
@@ -473,6 +550,43 @@ const struct opt_entry opt_table[] = {
 	{ NULL, "-tr", "XRES YRES",
 	  "output pixel size in CRS units, at least the input's", { "tr" }, 0,
 	  .take = take_tr },
+	{ "Web tiles", "--tiles", NULL,
+	  "write OUTPUT as a web map tile pyramid (Web Mercator), every zoom "
+	  "rendered from the DEM: an MBTiles file (.mbtiles) or an XYZ folder",
+	  { "tiles" }, 0,
+	  .take = take_flag, .at = OPT_AT(tiles) },
+	{ NULL, "--zoom", "MIN-MAX",
+	  "the pyramid's zooms, 0..30 (default: the DEM's native zoom down to "
+	  "the one where it fits in a tile)", { "zoom" }, 0,
+	  .take = take_zoom, .has = OPT_HAS(has_zoom) },
+	{ NULL, "--tile-size", "N", "tile side in pixels: 256 (default) or 512",
+	  { "tile-size" }, 0,
+	  .take = take_tile_size, .has = OPT_HAS(has_tile_size) },
+	{ NULL, "--tile-format", "NAME",
+	  "png (default: grey or RGB, with alpha) or webp (lossless RGBA)",
+	  { "tile-format" }, 0,
+	  .take = take_tile_format, .has = OPT_HAS(has_tile_format) },
+	{ NULL, "--zoom-exaggeration", "E",
+	  "the z factor times E per zoom below the native one, > 0 (default "
+	  "2^0.3, MapLibre's hillshade gain)", { "zoom-exaggeration" }, 0,
+	  .take = take_positive, .at = OPT_AT(zoom_exaggeration), .hi = 1000,
+	  .has = OPT_HAS(has_zoom_exaggeration) },
+	{ NULL, "--tile-name", "NAME",
+	  "the pyramid's name in its metadata (default: INPUT's file name)",
+	  { "tile-name" }, 0,
+	  .take = take_string, .at = OPT_AT(tile_name) },
+	{ NULL, "--list-blocks", NULL,
+	  "print the pyramid's jobs to stdout, one a line: Z X0 Y0 X1 Y1",
+	  { "list-blocks" }, 0,
+	  .take = take_flag, .at = OPT_AT(list_blocks) },
+	{ NULL, "--block", "Z X0 Y0 X1 Y1",
+	  "with --tiles, render only these tiles of zoom Z (a job of "
+	  "--list-blocks)", { "block" }, 0,
+	  .take = take_block, .has = OPT_HAS(has_block) },
+	{ NULL, "--merge", "OUT PARTS...",
+	  "join the MBTiles files PARTS of --block runs into OUT (.mbtiles)",
+	  { "merge" }, 0,
+	  .take = take_string, .at = OPT_AT(merge) },
 	{ "Resources", "--mem-limit", "SIZE",
 	  "working memory for tiles, e.g. 512M, 2G (default 512M)",
 	  { "mem-limit" }, 0,
@@ -508,8 +622,12 @@ const size_t opt_table_size = sizeof opt_table / sizeof opt_table[0];
 void opt_print_help(void)
 {
 	printf("Usage: exshade [OPTION]... INPUT OUTPUT\n"
+	       "  or:  exshade --tiles [OPTION]... INPUT OUTPUT\n"
+	       "  or:  exshade --list-blocks [OPTION]... INPUT\n"
+	       "  or:  exshade --merge OUT.mbtiles PARTS...\n"
 	       "Shade the elevation raster INPUT (any format GDAL reads) into\n"
-	       "the georeferenced relief image OUTPUT.\n");
+	       "the georeferenced relief image OUTPUT, or into the tiles of a\n"
+	       "web map.\n");
 	for (size_t i = 0; i < opt_table_size; i++) {
 		const struct opt_entry *e = &opt_table[i];
 		char left[64];

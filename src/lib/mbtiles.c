@@ -435,6 +435,21 @@ static int unite_meta(const char *const *parts, int n, struct mbtiles_meta *u,
 			          u->format);
 			return -1;
 		}
+		/* Parts of one pyramid have one name and one description (which
+		 * says how the tiles were made). */
+		bool same_desc = (!m.description && !u->description) ||
+		                 (m.description && u->description &&
+		                  strcmp(m.description, u->description) == 0);
+		if (strcmp(m.name, u->name) != 0 || !same_desc) {
+			error_set("%s: a part of another pyramid than %s (%s '%s', "
+			          "not '%s')", parts[i], parts[0],
+			          strcmp(m.name, u->name) != 0 ? "name" : "description",
+			          strcmp(m.name, u->name) != 0 ? m.name
+			          : m.description ? m.description : "",
+			          strcmp(m.name, u->name) != 0 ? u->name
+			          : u->description ? u->description : "");
+			return -1;
+		}
 		u->bounds[0] = m.bounds[0] < u->bounds[0] ? m.bounds[0] : u->bounds[0];
 		u->bounds[1] = m.bounds[1] < u->bounds[1] ? m.bounds[1] : u->bounds[1];
 		u->bounds[2] = m.bounds[2] > u->bounds[2] ? m.bounds[2] : u->bounds[2];
@@ -446,6 +461,12 @@ static int unite_meta(const char *const *parts, int n, struct mbtiles_meta *u,
 }
 
 int mbtiles_merge(const char *out, const char *const *parts, int n)
+{
+	return mbtiles_merge_to(out, parts, n, NULL, NULL);
+}
+
+int mbtiles_merge_to(const char *out, const char *const *parts, int n,
+                     void (*started)(const char *temp, void *arg), void *arg)
 {
 	if (n < 1) {
 		error_set("%s: no parts to merge", out);
@@ -485,6 +506,8 @@ int mbtiles_merge(const char *out, const char *const *parts, int n)
 		heap_down(heap, live, i);
 	if (!(mb = mbtiles_create(out, &u)))
 		goto done;
+	if (started)
+		started(mbtiles_temp_path(mb), arg);
 	while (live > 0) {
 		struct part *p = heap[0];
 		const void *data = sqlite3_column_blob(p->st, 3);

@@ -66,6 +66,11 @@ const char *mbtiles_temp_path(const struct mbtiles *mb);
  * order zoom, y, x, so that parts of one pyramid give the file its single
  * run gives.  -1 with a message (and nothing at OUT) on failure. */
 int mbtiles_merge(const char *out, const char *const *parts, int n);
+/* The same, STARTED (when not NULL) called with the output's temporary
+ * name once it exists, for a signal handler to unlink.  Parts whose names
+ * or descriptions differ are parts of different pyramids: refused. */
+int mbtiles_merge_to(const char *out, const char *const *parts, int n,
+                     void (*started)(const char *temp, void *arg), void *arg);
 
 /* Read the metadata of the MBTiles file PATH into M, its strings in BUF
  * (SIZE bytes): -1 with a message when it is not an MBTiles file or lacks
