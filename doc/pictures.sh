@@ -77,3 +77,57 @@ if [ -n "${EXSHADE_BEFORE:-}" ] && [ "$dem" != "$top/samples/radial-hill.tif" ];
 	convert "$tmp/before-g.png" "$tmp/after-g.png" +append "$top/doc/round-on-the-ground.png"
 	echo "wrote doc/round-on-the-ground.png from $dem at 70 N"
 fi
+
+# Web map tiles (--tiles): zooms 8 and 11 of a 4096^2 fractal DEM (30 m,
+# UTM 33N, native zoom 11), `gdaldem hillshade` then `gdal2tiles.py --xyz`
+# (left) beside exshade --tiles (right), over white: at zoom 8 the whole
+# DEM, at zoom 11 a 512 x 512 window of its middle (the same pixels of
+# the zoom's grid in both).  Skipped without gdal2tiles.py (python3-gdal).
+if command -v gdal2tiles.py > /dev/null; then
+	"$top/samples/make-sample" fractal "$tmp/fractal.tif" 4096
+	gdaldem hillshade -q "$tmp/fractal.tif" "$tmp/fractal-hs.tif"
+	gdal2tiles.py -q --xyz -w none --processes 2 -z 8-11 "$tmp/fractal-hs.tif" "$tmp/g2t"
+	"$top/exshade" -q --tiles --zoom 8-11 "$tmp/fractal.tif" "$tmp/xs"
+	/usr/bin/python3 - "$tmp" << 'PY'
+import os, sys
+import numpy as np
+from osgeo import gdal
+tmp = sys.argv[1]
+
+def tiles(folder, z):
+    d = os.path.join(folder, str(z))
+    return {(int(x), int(os.path.splitext(y)[0])): os.path.join(d, x, y)
+            for x in os.listdir(d) for y in os.listdir(os.path.join(d, x))}
+
+def mosaic(folder, z, x0, y0, nx, ny):
+    """Tiles x0.., y0.. of zoom z over white, grey."""
+    out = np.full((ny * 256, nx * 256), 255.0)
+    for (x, y), p in tiles(folder, z).items():
+        if not (x0 <= x < x0 + nx and y0 <= y < y0 + ny):
+            continue
+        a = gdal.Open(p).ReadAsArray().astype(float)
+        g, al = a[0], a[-1] / 255.0
+        out[(y - y0) * 256:(y - y0 + 1) * 256, (x - x0) * 256:(x - x0 + 1) * 256] = \
+            g * al + 255.0 * (1 - al)
+    return out
+
+def save(a, name):
+    d = gdal.GetDriverByName("MEM").Create("", a.shape[1], a.shape[0], 1, gdal.GDT_Byte)
+    d.GetRasterBand(1).WriteArray(np.clip(a + 0.5, 0, 255).astype(np.uint8))
+    gdal.GetDriverByName("PNG").CreateCopy(os.path.join(tmp, name), d)
+
+for z, crop in ((8, None), (11, 512)):
+    k = sorted(tiles(os.path.join(tmp, "xs"), z))
+    x0, x1 = min(x for x, _ in k), max(x for x, _ in k)
+    y0, y1 = min(y for _, y in k), max(y for _, y in k)
+    for f in ("g2t", "xs"):
+        m = mosaic(os.path.join(tmp, f), z, x0, y0, x1 - x0 + 1, y1 - y0 + 1)
+        if crop:
+            cy, cx = m.shape[0] // 2, m.shape[1] // 2
+            m = m[cy - crop // 2:cy + crop // 2, cx - crop // 2:cx + crop // 2]
+        save(m, "%s%d.png" % (f, z))
+PY
+	convert \( "$tmp/g2t8.png" "$tmp/xs8.png" +append \) \
+		\( "$tmp/g2t11.png" "$tmp/xs11.png" +append \) -append "$top/doc/web-tiles.png"
+	echo "wrote doc/web-tiles.png from a 4096^2 fractal, zooms 8 and 11"
+fi

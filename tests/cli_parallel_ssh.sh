@@ -144,7 +144,7 @@ mkdir -p "$RUN" "$WORK/bin" "$WORK/home/.parallel"
 ln -s "$EXSHADE" "$WORK/bin/exshade"
 touch "$WORK/home/.parallel/will-cite"
 export PATH="$WORK/bin:$PATH" HOME="$WORK/home"
-"$SAMPLES/make-sample" fractal "$RUN/dem.tif" 512
+"$SAMPLES/make-sample" fractal "$RUN/dem.tif" 1024
 chmod 700 "$WORK"
 if remote "cat '$RUN/dem.tif' > /dev/null" 2> /dev/null || remote "ls '$WORK'" > /dev/null 2>&1; then
 	bad "$TUSER can read $RUN/dem.tif or list $WORK"
@@ -156,32 +156,36 @@ echo "1/$SSH $TUSER@127.0.0.1" > "$RUN/machines"
 echo "1/:" >> "$RUN/machines"
 
 # ---- the jobs ----------------------------------------------------------
-# JOB_MAKER says what the machines run.  exshade: the pyramid's blocks
-# (--list-blocks prints one job a line, "Z X0 Y0 X1 Y1"; --block renders
-# one into its own MBTiles, --merge joins them; the merged file must
-# equal the single run's bytes).  standin: a window of the DEM per job,
-# cut by gdal_translate, each part against the same cut made here.
-JOB_MAKER=${JOB_MAKER:-standin}
-ZOOMS=10-13
+# JOB_MAKER says what the machines run.  exshade: the man page's recipe
+# for a web map tile pyramid on machines that share no file system (the
+# .nf block after "share no file system, with GNU", roff escapes undone;
+# the README holds the same): --list-blocks prints one job a line,
+# --block renders one into its own MBTiles file, --merge joins them; the
+# merged file must equal the single run's bytes.  standin: a window of
+# the DEM per job, cut by gdal_translate, each part against the same cut
+# made here.
+JOB_MAKER=${JOB_MAKER:-exshade}
 recipe_exshade() {
-	cat <<'EOF'
-exshade --list-blocks --zoom 10-13 dem.tif > jobs
-parallel --sshloginfile machines --basefile dem.tif --return part-{#}.mbtiles --cleanup \
-	--colsep ' ' exshade -q --tiles --zoom 10-13 --block {1} {2} {3} {4} {5} dem.tif part-{#}.mbtiles :::: jobs
-exshade -q --merge merged.mbtiles part-*.mbtiles
-EOF
+	awk '/share no file system, with GNU$/ { f = 1 } f && /^\.nf$/ { p = 1; next }
+		p && /^\.fi$/ { exit } p' "$SRCDIR/man/exshade.1" |
+		sed -e 's/\\-/-/g' -e "s/\\\\(aq/'/g" -e 's/\\(ha/^/g' -e 's/\\e/\\/g'
 }
 check_exshade() {
-	"$EXSHADE" -q --tiles --zoom "$ZOOMS" "$RUN/dem.tif" "$WORK/single.mbtiles" &&
-	cmp "$WORK/single.mbtiles" "$RUN/merged.mbtiles"
+	local zooms merged
+	zooms=$(sed -n 's/^exshade --list-blocks --zoom \([0-9-]*\) .*/\1/p' "$RUN/recipe.sh")
+	merged=$(sed -n 's/^exshade .*--merge \([^ ]*\) .*/\1/p' "$RUN/recipe.sh")
+	[ -n "$zooms" ] && [ -n "$merged" ] || { echo "no --zoom or --merge in the recipe"; return 1; }
+	"$EXSHADE" -q --tiles --zoom "$zooms" "$RUN/dem.tif" "$WORK/single.mbtiles" &&
+	cmp "$WORK/single.mbtiles" "$RUN/$merged" &&
+	echo "$(grep -c . "$RUN/jobs") parts merged into $merged: the bytes of exshade --tiles --zoom $zooms on one machine"
 }
 recipe_standin() {
 	printf '%s\n' "0 0 200 100" "200 0 312 100" "0 100 256 412" "256 100 256 200" \
 		"256 300 256 212" "100 50 77 99" > "$RUN/jobs"
-	cat <<'EOF'
+	cat <<'EOF2'
 parallel --sshloginfile machines --basefile dem.tif --return part-{#}.tif --cleanup \
 	--colsep ' ' gdal_translate -q -srcwin {1} {2} {3} {4} dem.tif part-{#}.tif :::: jobs
-EOF
+EOF2
 }
 check_standin() {
 	local i=0 x y w h
@@ -194,6 +198,18 @@ check_standin() {
 }
 # ------------------------------------------------------------------------
 "recipe_$JOB_MAKER" > "$RUN/recipe.sh"
+if [ "$JOB_MAKER" = exshade ]; then
+	awk '/on machines that share no file system/ { f = 1; next }
+		f && /^    / { p = 1; sub(/^    /, ""); print; next } p { exit }' \
+		"$SRCDIR/README.md" > "$WORK/recipe-readme.sh"
+	if grep -q '^parallel --sshloginfile machines ' "$RUN/recipe.sh" &&
+	   cmp -s "$RUN/recipe.sh" "$WORK/recipe-readme.sh"; then
+		ok "the recipe taken from the man page ($(wc -l < "$RUN/recipe.sh") lines), the same as the README's"
+	else
+		bad "the man page's recipe and the README's differ, or none was found:"
+		diff "$RUN/recipe.sh" "$WORK/recipe-readme.sh" | sed 's/^/    /'
+	fi
+fi
 # The recipe as written; the job log (which machine ran what) through
 # parallel's PARALLEL variable, which adds options to every call.
 if (cd "$RUN" && PARALLEL="--joblog $WORK/joblog" sh -e ./recipe.sh) > "$WORK/recipe.out" 2>&1; then

@@ -22,6 +22,12 @@ ZT="$TOOLS/zoomdem_tool"
 HILL="$SAMPLES/radial-hill.tif"
 cd "$WORK" || exit 1
 
+# sql FILE QUERY: the rows of an SQLite query, one a line, columns by |
+sql() {
+	"$PYTHON" -c 'import sqlite3, sys
+for r in sqlite3.connect(sys.argv[1]).execute(sys.argv[2]): print("|".join(map(str, r)))' "$1" "$2"
+}
+
 # pad DEM: $WORK/pad.vrt, DEM padded all round by its own size with nodata
 pad() {
 	local size w h nd p
@@ -114,11 +120,11 @@ set -- $(awk -v lat="$lat" -v side="$side" 'BEGIN {
 	for (z = 0; z <= zn; z++) if (side <= c / 2 ^ z) zmin = z
 	print zmin, zn }')
 "$EXSHADE" -q --tiles "$HILL" default.mbtiles
-meta=$(sqlite3 default.mbtiles "SELECT value FROM metadata WHERE name IN ('minzoom', 'maxzoom') ORDER BY name DESC" 2> /dev/null | tr '\n' ' ')
+meta=$(sql default.mbtiles "SELECT value FROM metadata WHERE name IN ('minzoom', 'maxzoom') ORDER BY name DESC" 2> /dev/null | tr '\n' ' ')
 [ "$meta" = "$1 $2 " ] &&
 	ok "default zooms $1-$2 (native $2 at $lat N, 10 m; the DEM fits a tile at $1)" ||
 	bad "default zooms: metadata says '$meta', the formulas $1-$2"
-levels=$(sqlite3 default.mbtiles "SELECT DISTINCT zoom_level FROM tiles ORDER BY 1" | tr '\n' ' ')
+levels=$(sql default.mbtiles "SELECT DISTINCT zoom_level FROM tiles ORDER BY 1" | tr '\n' ' ')
 [ "$levels" = "$(seq -s ' ' "$1" "$2") " ] && ok "tiles of zooms $levels" || bad "tiles of zooms '$levels'"
 
 # ---- jobs merged = the single run -------------------------------------
@@ -175,7 +181,7 @@ EOF
 # ---- metadata -------------------------------------------------------------
 if [ -d "$SHARED_DATA" ]; then
 	"$EXSHADE" -q --tiles --zoom 9-10 --tile-name 'Jacksboro <fault>' jacksboro_fault_dem.tif named.mbtiles
-	m=$(sqlite3 named.mbtiles "SELECT name || '=' || value FROM metadata")
+	m=$(sql named.mbtiles "SELECT name || '=' || value FROM metadata")
 	echo "$m" | grep -qx 'name=Jacksboro <fault>' &&
 	echo "$m" | grep -q '^attribution=Jacksboro &lt;fault&gt;, relief shaded by exshade; matplotlib sample_data' &&
 	echo "$m" | grep -qx 'format=png' && echo "$m" | grep -qx 'type=overlay' &&
@@ -195,7 +201,7 @@ fi
 "$EXSHADE" --explain --tiles --zoom $Z "$FRACTAL" single.mbtiles > explain.txt
 all=$(awk '$1 ~ /^[0-9]+$/ && NF >= 12 { n += $5 } END { print n }' explain.txt)
 jobs=$(sed -n 's/^blocks *\([0-9]*\) jobs.*/\1/p' explain.txt)
-rows=$(sqlite3 single.mbtiles 'SELECT count(*) FROM tiles')
+rows=$(sql single.mbtiles 'SELECT count(*) FROM tiles')
 grep -q '^  zooms    8-11' explain.txt && grep -q '^memory ' explain.txt &&
 	[ "$jobs" = "$(wc -l < jobs)" ] && [ "$all" -ge "$rows" ] &&
 	ok "--explain: zooms, $all tiles at most ($rows written), $jobs jobs as --list-blocks, memory" ||

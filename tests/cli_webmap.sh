@@ -41,7 +41,7 @@ fi
 # (256 or 512), FORMAT png (grey+alpha) or webp (RGBA).  TILE_MAKER says
 # whose: gdal2tiles (gdaldem hillshade, then gdal2tiles.py --xyz) or
 # exshade (its own pyramid).
-TILE_MAKER=${TILE_MAKER:-gdal2tiles}
+TILE_MAKER=${TILE_MAKER:-exshade}
 make_tiles_exshade() {
 	"$EXSHADE" -q --tiles --zoom "$3" --tile-size "$4" --tile-format "$5" "$1" "$2"
 }
@@ -131,16 +131,17 @@ for ext in png webp; do
 done
 
 # A fractal DEM, 1024 x 1024 at 30 m (about 45.3 N, 15.2 E): native zoom
-# 13, whole in a map at zoom 10.
+# 11 (res(11) cos(45.3) = 53.7 m, res(12) cos(45.3) = 26.9 m < 30 m),
+# whole in a map at zoom 10.
 DEM=$WORK/fractal.tif
 "$SAMPLES/make-sample" fractal "$DEM" 1024
-check "$TILE_MAKER: png tiles, zooms 10-13" make_tiles "$DEM" "$SITE/png" 10-13 256 png
+check "$TILE_MAKER: png tiles, zooms 10-11" make_tiles "$DEM" "$SITE/png" 10-11 256 png
 check "$TILE_MAKER: 512-pixel png tiles, zooms 10-11" make_tiles "$DEM" "$SITE/png512" 10-11 512 png
 check "$TILE_MAKER: webp tiles, zoom 11" make_tiles "$DEM" "$SITE/webp" 11 256 webp
 
-show "inside, z13" png png 256 13 800 600 0.5 0.5
+show "inside, z11" png png 256 11 800 600 0.5 0.5
 show "whole DEM and the empty ground around, z10" png png 256 10 1024 768 0.5 0.5
-show "a corner, odd size, z12" png png 256 12 801 601 0.02 0.97
+show "a corner, odd size, z11" png png 256 11 801 601 0.02 0.97
 show "512-pixel tiles, z12" png512 png 512 12 900 700 0.8 0.3
 show "webp, z11" webp webp 256 11 640 480 0.3 0.2
 
