@@ -8,7 +8,7 @@ dist_qgisplugin_DATA = qgis/exshade/metadata.txt \
 	qgis/exshade/icon.svg qgis/exshade/__init__.py qgis/exshade/plugin.py \
 	qgis/exshade/provider.py qgis/exshade/executable.py qgis/exshade/options.py \
 	qgis/exshade/runner.py qgis/exshade/algorithm.py qgis/exshade/shade.py \
-	qgis/exshade/colour2d.py qgis/exshade/tint.py
+	qgis/exshade/colour2d.py qgis/exshade/tint.py qgis/exshade/tiles.py
 
 QGIS_ZIP = exshade-qgis-$(PACKAGE_VERSION).zip
 qgis-plugin: $(QGIS_ZIP)

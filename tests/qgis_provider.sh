@@ -1,7 +1,8 @@
 #!/bin/sh
 # The QGIS Processing provider through qgis_process (skips without QGIS):
 # its algorithms are listed, and each, run with some settings, writes what
-# exshade writes with the same options, bit for bit, on the sample, on a
+# exshade writes with the same options, bit for bit (the Tile pyramid's
+# MBTiles file byte for byte), on the sample, on a
 # DEM in degrees (n43) and on one with nodata (Luxembourg); a bad
 # parameter fails with exshade's own message and leaves no output; the
 # provider's setting for the program's path is used.
@@ -10,7 +11,7 @@
 SAME="$QGIS_PYTHON $SRCDIR/qgis/tests/samepixels.py"
 
 qp list > "$WORK/list" 2>&1
-for alg in shade colour2d tint; do
+for alg in shade colour2d tint tiles; do
 	if grep -q "exshade:$alg" "$WORK/list"; then ok "qgis_process list: exshade:$alg"
 	else bad "qgis_process list: no exshade:$alg"; sed 's/^/    /' "$WORK/list"; fi
 done
@@ -92,6 +93,46 @@ if [ -d "$SHARED_DATA" ]; then
 	same "Luxembourg, tint" "$LUX" tint "TINT=$WORK/tint.txt" "--tint $WORK/tint.txt"
 else
 	echo "# $SHARED_DATA not found: the n43 and Luxembourg cases are not run"
+fi
+
+# Tile pyramid: the MBTiles file exshade --tiles writes, byte for byte.
+# tiles NAME 'QGIS PARAMS' 'CLI OPTIONS'
+tiles() {
+	local name=$1 qparams=$2 cli=$3
+	n=$((n + 1))
+	local q="$WORK/q$n.mbtiles" c="$WORK/c$n.mbtiles"
+	# shellcheck disable=SC2086
+	if ! eval qp run exshade:tiles -- INPUT="$S" $qparams OUTPUT="$q" > "$WORK/qp.out" 2>&1; then
+		bad "$name: qgis_process run exshade:tiles failed"; sed 's/^/    /' "$WORK/qp.out"; return
+	fi
+	# shellcheck disable=SC2086
+	if ! eval '"$EXSHADE" -q --tiles' $cli '"$S" "$c"' > "$WORK/cli.out" 2>&1; then
+		bad "$name: exshade --tiles $cli failed"; sed 's/^/    /' "$WORK/cli.out"; return
+	fi
+	if cmp -s "$q" "$c"; then
+		ok "$name: exshade:tiles $qparams = exshade --tiles $cli, byte for byte"
+	else
+		bad "$name: exshade:tiles $qparams and exshade --tiles $cli differ"
+	fi
+}
+tiles "sample pyramid, defaults" "" ""
+tiles "sample pyramid, zooms, 512 px, webp, name, E, lambert" \
+	"ZOOM=11-13 TILE_SIZE=512 TILE_FORMAT=webp TILE_NAME=hill ZOOM_EXAGGERATION=1.5 METHOD=lambert AZIMUTH=300" \
+	"--zoom 11-13 --tile-size 512 --tile-format webp --tile-name hill --zoom-exaggeration 1.5 -m lambert -az 300"
+tiles "sample pyramid, gooch colour map, explicit defaults pass nothing" \
+	"ZOOM=12-13 COLORMAP=gooch TILE_SIZE=256 TILE_FORMAT=png ZOOM_EXAGGERATION=0" \
+	"--zoom 12-13 --colormap gooch"
+if GDAL_PAM_ENABLED=NO gdalinfo "$WORK/q$n.mbtiles" 2> /dev/null | grep -q '^Driver: MBTiles'; then
+	ok "the pyramid opens as a raster (GDAL's MBTiles driver)"
+else
+	bad "GDAL does not open the pyramid"
+fi
+rc=0
+qp run exshade:tiles -- INPUT="$S" OUTPUT="$WORK/pyramid.tif" > "$WORK/qp.out" 2>&1 || rc=$?
+if [ "$rc" -ne 0 ] && grep -q 'name it NAME.mbtiles' "$WORK/qp.out" && [ ! -e "$WORK/pyramid.tif" ]; then
+	ok "exshade:tiles into a .tif: refused, saying so"
+else
+	bad "exshade:tiles into a .tif: status $rc:"; sed 's/^/    /' "$WORK/qp.out"
 fi
 
 # A bad parameter: exshade's own message, exit status not 0, no output.

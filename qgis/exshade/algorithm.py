@@ -164,8 +164,8 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             return opts.number_text(v)
         return v
 
-    def arguments(self, parameters, context):
-        """exshade's arguments for PARAMETERS (without the program)."""
+    def input_layer(self, parameters, context):
+        """The INPUT layer, which exshade reads through GDAL."""
         layer = self.parameterAsRasterLayer(parameters, self.INPUT, context)
         if layer is None:
             raise QgsProcessingException(self.invalidRasterError(parameters, self.INPUT))
@@ -173,7 +173,20 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             raise QgsProcessingException(
                 'exshade reads rasters through GDAL; {} is a {} layer: save '
                 'it as a GeoTIFF first'.format(layer.name(), layer.providerType()))
+        return layer
+
+    def arguments(self, parameters, context):
+        """exshade's arguments for PARAMETERS (without the program)."""
+        layer = self.input_layer(parameters, context)
         output = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        args, extra = self.option_arguments(parameters, context, layer)
+        fmt = output_format(output)
+        if fmt:
+            args += ['-of', fmt]
+        return args + extra + [layer.source(), output], output
+
+    def option_arguments(self, parameters, context, layer):
+        """The options' arguments, and the extra command-line text's."""
         chosen = []
         for key in self.OPTION_KEYS:
             o = opts.BY_KEY[key]
@@ -196,10 +209,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
                 extra = shlex.split(v)
             else:
                 args += [o.flag, v]
-        fmt = output_format(output)
-        if fmt:
-            args += ['-of', fmt]
-        return args + extra + [layer.source(), output], output
+        return args, extra
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         args, output = self.arguments(parameters, context)

@@ -24,6 +24,7 @@ OUTPUT_TYPES = ('Byte', 'UInt16', 'Float32')
 COLORMAPS = ('gray', 'gamma', 'gooch')
 COLORMAPS_2D = ('duotone', 'gray2d')
 BLENDS = ('multiply', 'soft')
+TILE_FORMATS = ('png', 'webp')
 
 
 class Option:
@@ -166,6 +167,25 @@ OPTIONS = [
            'Creation options passed to the driver, as in gdal_translate '
            '(NAME=VALUE, several separated by |). GeoTIFF is tiled unless '
            'TILED or BLOCKYSIZE is given.', advanced=True),
+    Option('ZOOM', '--zoom', 'string', 'Zooms (MIN-MAX, empty for automatic)',
+           'The pyramid\'s zooms, MIN-MAX or one zoom, 0..30 (default: from '
+           'the DEM\'s native zoom down to the zoom where it fits in one '
+           'tile). See Web map tiles in exshade(1).'),
+    Option('TILE_SIZE', '--tile-size', 'int', 'Tile size in pixels (256 or 512)',
+           'Tile side in pixels, 256 or 512 (default 256).', default=256),
+    Option('TILE_FORMAT', '--tile-format', 'enum', 'Tile image format',
+           'png (the default: grey, or RGB with a colour map or a tint, with '
+           'alpha) or webp (lossless RGBA).', default='png',
+           choices=TILE_FORMATS),
+    Option('ZOOM_EXAGGERATION', '--zoom-exaggeration', 'number',
+           'Zoom exaggeration E per zoom below the native one, 0 for automatic',
+           'The z factor is multiplied by E for each zoom below the DEM\'s '
+           'native zoom, > 0 (default 2^0.3 = 1.2311, the slope gain per '
+           'zoom of MapLibre\'s hillshade; 1 for none). 0 leaves it to '
+           'exshade.', default=0, auto=0),
+    Option('TILE_NAME', '--tile-name', 'string', 'Name of the pyramid',
+           'The pyramid\'s name in the MBTiles metadata and its attribution '
+           '(default: the input file\'s name without its extension).'),
     Option('EXTRA', '', 'extra', 'Additional command-line parameters',
            'Further exshade options, as on the command line (for example '
            '--mem-limit 2G -j 2); see exshade(1).', advanced=True),
@@ -178,6 +198,8 @@ SHADING = ['METHOD', 'BAND', 'AZIMUTH', 'ALTITUDE', 'ZFACTOR', 'ALG', 'SCALE',
            'EXAGGERATION', 'SCALES', 'POWER', 'SIGMA', 'CONTRAST', 'SMOOTH',
            'PRINCIPAL', 'FOCUS', 'FOCUS_RADIUS']
 OUTPUT = ['ALPHA', 'OUTPUT_TYPE', 'CREATION_OPTIONS', 'EXTRA']
+# A pyramid's own (exshade --tiles), before its shading and colour options.
+TILES = ['ZOOM', 'TILE_SIZE', 'TILE_FORMAT', 'ZOOM_EXAGGERATION', 'TILE_NAME']
 
 
 def is_default(option, value):

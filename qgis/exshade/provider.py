@@ -9,6 +9,7 @@ from qgis.core import QgsProcessingProvider
 from .colour2d import ColourShadeAlgorithm
 from .executable import SETTING
 from .shade import ShadeAlgorithm
+from .tiles import TilePyramidAlgorithm
 from .tint import TintAlgorithm
 
 HERE = os.path.dirname(__file__)
@@ -53,7 +54,8 @@ class ExshadeProvider(QgsProcessingProvider):
             pass
 
     def loadAlgorithms(self):  # noqa: N802
-        for alg in (ShadeAlgorithm(), ColourShadeAlgorithm(), TintAlgorithm()):
+        for alg in (ShadeAlgorithm(), ColourShadeAlgorithm(), TintAlgorithm(),
+                    TilePyramidAlgorithm()):
             self.addAlgorithm(alg)
 
     def supportedOutputRasterLayerExtensions(self):  # noqa: N802

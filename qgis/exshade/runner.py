@@ -176,13 +176,15 @@ class _Decoder:
 
 
 def _temporaries(output):
-    """exshade's temporaries beside OUTPUT (".exshade-" names)."""
+    """exshade's temporaries beside OUTPUT (".exshade-" names, and an
+    MBTiles file's "OUTPUT.tmp-" ones)."""
     if not output:
         return set()
     folder = os.path.dirname(os.path.abspath(output))
+    mbtiles = os.path.basename(output) + '.tmp-'
     try:
         return {os.path.join(folder, n) for n in os.listdir(folder)
-                if n.startswith('.exshade-')}
+                if n.startswith('.exshade-') or n.startswith(mbtiles)}
     except OSError:
         return set()
 

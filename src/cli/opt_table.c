@@ -559,11 +559,11 @@ const struct opt_entry opt_table[] = {
 	  "the pyramid's zooms, 0..30 (default: the DEM's native zoom down to "
 	  "the one where it fits in a tile)", { "zoom" }, 0,
 	  .take = take_zoom, .has = OPT_HAS(has_zoom) },
-	{ NULL, "--tile-size", "N", "tile side in pixels: 256 (default) or 512",
+	{ NULL, "--tile-size", "N", "tile side in pixels, 256 or 512 (default 256)",
 	  { "tile-size" }, 0,
 	  .take = take_tile_size, .has = OPT_HAS(has_tile_size) },
 	{ NULL, "--tile-format", "NAME",
-	  "png (default: grey or RGB, with alpha) or webp (lossless RGBA)",
+	  "the tiles' image format: png (default) or webp (lossless)",
 	  { "tile-format" }, 0,
 	  .take = take_tile_format, .has = OPT_HAS(has_tile_format) },
 	{ NULL, "--zoom-exaggeration", "E",
