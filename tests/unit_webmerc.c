@@ -374,9 +374,14 @@ static void case_zoomdem_blocks(int epsg, double x0, double y0,
 	struct zoomdem *a = zoomdem_new(ds, 1, 256, 0, 1);
 	struct zoomdem *b = zoomdem_new(ds, 1, 256, 64, 1);   /* 1-row strips */
 	struct zoomdem *c = zoomdem_new(ds, 1, 256, 0, 2);
+	/* Blocks kept: 3 of them (most reads evict), and 64 MiB (none). */
+	struct zoomdem *d = zoomdem_new(ds, 1, 256, 0, 1);
+	struct zoomdem *e = zoomdem_new(ds, 1, 256, 0, 2);
 	double ext[4];
 	webmerc_dem_extent(ds, ext);
 	CASE_BEGIN();
+	CHECK(d && e && zoomdem_set_cache(d, 3 * 256 * 256 * sizeof(float)) == 0 &&
+	      zoomdem_set_cache(e, (size_t)64 << 20) == 0, "%s", error_message());
 	long pieces = 0, differ = 0;
 	int z = 13;
 	struct webmerc_range r;
@@ -391,7 +396,7 @@ static void case_zoomdem_blocks(int epsg, double x0, double y0,
 		valid += !isnan(whole[k]);
 	CHECK(valid > 50000, "only %ld valid pixels", valid);
 	unsigned seed = 12345;
-	for (int n = 0; whole && n < 60; n++) {
+	for (int n = 0; whole && d && e && n < 100; n++) {
 		seed = seed * 1103515245u + 12345u;
 		int pw = 1 + (int)(seed >> 8) % 300;
 		seed = seed * 1103515245u + 12345u;
@@ -400,7 +405,8 @@ static void case_zoomdem_blocks(int epsg, double x0, double y0,
 		int ox = (int)(seed >> 8) % (tw - pw + 1);
 		seed = seed * 1103515245u + 12345u;
 		int oy = (int)(seed >> 8) % (th - ph + 1);
-		struct zoomdem *zd = n % 3 == 0 ? a : n % 3 == 1 ? b : c;
+		struct zoomdem *zd = n % 5 == 0 ? a : n % 5 == 1 ? b : n % 5 == 2 ? c
+		                   : n % 5 == 3 ? d : e;
 		float *part = read_window(zd, z, px + ox, py + oy, pw, ph);
 		if (!CHECK(part != NULL, "%s", error_message()))
 			break;
@@ -414,7 +420,7 @@ static void case_zoomdem_blocks(int epsg, double x0, double y0,
 	CHECK(differ == 0, "%ld rows of pieces differ from the whole", differ);
 	/* Across the world's edge at z1: outside NaN, inside the same. */
 	float *w1 = read_window(a, 1, 0, 0, 512, 512);
-	float *e1 = read_window(c, 1, -7, -5, 530, 520);
+	float *e1 = read_window(e, 1, -7, -5, 530, 520);
 	if (CHECK(w1 && e1, "%s", error_message())) {
 		long bad = 0;
 		for (int j = 0; j < 520; j++)
@@ -434,10 +440,13 @@ static void case_zoomdem_blocks(int epsg, double x0, double y0,
 	zoomdem_free(a);
 	zoomdem_free(b);
 	zoomdem_free(c);
+	zoomdem_free(d);
+	zoomdem_free(e);
 	GDALClose(ds);
 	CASE_END("DEM(z) of %s bit for bit: %ld random windows (1-300 px, "
-	         "1-row strips, 2 threads) equal the one window; outside the "
-	         "world NaN", what, pieces);
+	         "1-row strips, 2 threads, through a cache of 3 blocks and of "
+	         "64 MiB) equal the one window; outside the world NaN", what,
+	         pieces);
 }
 
 static void case_errors(void)

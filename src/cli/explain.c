@@ -326,7 +326,7 @@ void explain_pyramid(const struct options *o, const struct dem *d,
 		explain_render(o, d, sp, job, scales_from_size, k, bands, nbands);
 	}
 	printf("memory     about %.1f MiB for the largest zoom's render tiles "
-	       "and rows of tiles, %.1f MiB for DEM(z)'s strips, %.1f MiB of "
+	       "and rows of tiles, %.1f MiB for reading DEM(z), %.1f MiB of "
 	       "GDAL block cache (--mem-limit %.0f MiB)\n", peak / mib,
 	       p->strips / mib, opt_render_cache(o->mem_limit) / mib,
 	       o->mem_limit / mib);

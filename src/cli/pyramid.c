@@ -43,10 +43,22 @@
 #include "webmerc.h"
 #include "zoomdem.h"
 
-/* What DEM(z)'s reading holds besides its strips: 64 bytes a pixel of a
- * block (zoomdem.h). */
+/* What DEM(z)'s reading holds besides the blocks it keeps: the DEM's
+ * strips and 64 bytes a pixel of a block (zoomdem.h). */
 #define ZOOMDEM_BYTES \
 	((double)ZOOMDEM_MEM_DEFAULT + 64.0 * ZOOMDEM_BLOCK * ZOOMDEM_BLOCK)
+
+/* The blocks of DEM(z) kept, so that the halos where the render's tiles
+ * overlap are computed once: a band of W pixels as tall as two halos
+ * and three blocks, which holds what a band of tiles shares with the next
+ * and a tile with the one beside it; at least 16 blocks, at most an
+ * eighth of --mem-limit (64 MiB at the default). */
+static double zoomdem_cache_bytes(const struct options *o, int w, int halo)
+{
+	double band = 4.0 * w * (2.0 * halo + 3.0 * ZOOMDEM_BLOCK);
+	double least = 16.0 * 4 * ZOOMDEM_BLOCK * ZOOMDEM_BLOCK;
+	return fmin(fmax(band, least), o->mem_limit / 8);
+}
 
 /* The largest side of DEM(z) a render takes, in pixels: halos and
  * regions are added to it in int. */
@@ -161,6 +173,7 @@ struct zoom_job {
 	struct zoom_reader reader;
 	struct compose compose;
 	int nbands, colours;
+	double cache;          /* bytes of DEM(z)'s blocks to keep */
 };
 
 static int zoom_job_make(struct pyramid *p, const struct zoom *zm,
@@ -196,11 +209,16 @@ static int zoom_job_make(struct pyramid *p, const struct zoom *zm,
 	                                   zm->all.y0 * ts };
 	job->read = zoom_read;
 	job->read_data = &zj->reader;
+	job->read_parallel = true;
 	/* DEM(z) has nodata round the DEM on its whole tiles: every tile
 	 * carries the weight channel, as a render of gdalwarp's raster with
 	 * its nodata declared does. */
 	job->holes = true;
-	job->mem_limit = fmax(job->mem_limit - ZOOMDEM_BYTES, o->mem_limit / 4);
+	struct tiles plan;
+	render_plan(job, &plan);   /* its halo does not depend on the memory */
+	zj->cache = zoomdem_cache_bytes(o, zm->w, plan.halo);
+	job->mem_limit = fmax(job->mem_limit - ZOOMDEM_BYTES - zj->cache,
+	                      o->mem_limit / 4);
 	job->block_sink = zoom_sink_block;
 	job->align_w = job->align_h = ts;
 	job_compose(o, job, c, true, &zj->compose);
@@ -280,7 +298,8 @@ static int render_zoom(struct pyramid *p, const struct zoom *zm,
 	struct tilecut *cut = NULL;
 	struct zoom_sink sink = { 0 };
 	int rc = -1;
-	if (zoom_job_make(p, zm, c, &zj) < 0)
+	if (zoom_job_make(p, zm, c, &zj) < 0 ||
+	    zoomdem_set_cache(p->zd, (size_t)zj.cache) < 0)
 		goto done;
 	struct tilecut_spec spec = {
 		.out = out, .format = p->format, .z = zm->z, .tile_size = p->ts,
@@ -526,6 +545,7 @@ static int explain(struct pyramid *p)
 	struct colours c = { 0 };
 	struct zoom_job deepest = { 0 };
 	struct zoom last;
+	double reading = 0;
 	/* The plan leaves the tint's range out: its "%" entries of 0 .. 1. */
 	const double unit[2] = { 0, 1 };
 	if (!zs) {
@@ -554,6 +574,7 @@ static int explain(struct pyramid *p)
 		e->b = zj.job.method->multiscale ? zj.job.shade.b : 0;
 		render_plan(&zj.job, &e->plan);
 		e->blocks = o->has_block ? 1 : tileblocks_count(&zm.all, side);
+		reading = fmax(reading, ZOOMDEM_BYTES + zj.cache);
 		zoom_job_free(&zj);
 		last = zm;
 	}
@@ -571,7 +592,7 @@ static int explain(struct pyramid *p)
 		.lat_c = p->plan.lat_c, .ground = p->plan.ground,
 		.zn = p->plan.zn, .zmin = p->zmin, .zmax = p->zmax,
 		.e = o->zoom_exaggeration, .block_side = side, .block = o->has_block,
-		.strips = ZOOMDEM_BYTES, .zooms = zs, .nzooms = k,
+		.strips = reading, .zooms = zs, .nzooms = k,
 	};
 	explain_pyramid(o, p->d, &ep, deepest.sp, k > 0 ? &deepest.job : NULL,
 	                o->scales == 0, &deepest.compose, bands,

@@ -50,7 +50,8 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	 * buffer of their own for single-scale methods, which read the
 	 * heights to the end; into the same buffer for multiscale ones, once
 	 * their finest field is made (prefetch_heights_done()). */
-	bool share = j.method->multiscale, ahead = t.nx * t.ny > 1;
+	bool share = j.method->multiscale;
+	bool ahead = t.nx * t.ny > 1 && !j.read_parallel;
 	/* Each tile is flushed while the next renders (tile_write). */
 	struct tile_write pending = { 0 };
 	if (!band ||

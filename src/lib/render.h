@@ -68,6 +68,11 @@ struct render_job {
 	const float *z;
 	render_reader read;
 	void *read_data;
+	/* READ computes its heights on the threads itself (zoomdem.h): each
+	 * tile's are then read on the calling thread before it renders, not
+	 * beside the render (prefetch.h), whose loops would wait on its long
+	 * pieces. */
+	bool read_parallel;
 	/* Whether any cell may be nodata: then the weight channel is carried
 	 * everywhere, so that every tile computes alike.  Ignored with Z, which
 	 * is scanned. */

@@ -49,6 +49,12 @@ struct zoomdem {
 	double *sum, *wsum;
 	float *strip;
 	size_t strip_cap;
+	/* Blocks of the global grid kept (zoomdem_set_cache): slot K holds
+	 * block (bx[K], by[K]) of zoom bz[K] (-1: empty). */
+	int nslots;
+	float *cache;
+	int *bz;
+	int64_t *bx, *by;
 };
 
 static const char *gdal_reason(const char *fallback)
@@ -73,7 +79,40 @@ void zoomdem_free(struct zoomdem *zd)
 	free(zd->sum);
 	free(zd->wsum);
 	free(zd->strip);
+	free(zd->cache);
+	free(zd->bz);
+	free(zd->bx);
+	free(zd->by);
 	free(zd);
+}
+
+int zoomdem_set_cache(struct zoomdem *zd, size_t bytes)
+{
+	size_t block = sizeof(float) * ZOOMDEM_BLOCK * ZOOMDEM_BLOCK;
+	int n = (int)(bytes / block > 65536 ? 65536 : bytes / block);
+	free(zd->cache);
+	free(zd->bz);
+	free(zd->bx);
+	free(zd->by);
+	zd->cache = NULL;
+	zd->bz = NULL;
+	zd->bx = zd->by = NULL;
+	zd->nslots = 0;
+	if (n == 0)
+		return 0;
+	zd->cache = malloc(block * (size_t)n);
+	zd->bz = malloc(sizeof(int) * (size_t)n);
+	zd->bx = malloc(sizeof(int64_t) * (size_t)n);
+	zd->by = malloc(sizeof(int64_t) * (size_t)n);
+	if (!zd->cache || !zd->bz || !zd->bx || !zd->by) {
+		zoomdem_set_cache(zd, 0);
+		error_set("out of memory (DEM(z)'s cache of %d blocks)", n);
+		return -1;
+	}
+	for (int k = 0; k < n; k++)
+		zd->bz[k] = -1;
+	zd->nslots = n;
+	return 0;
 }
 
 struct zoomdem *zoomdem_new(GDALDatasetH ds, int band, int tile_size,
@@ -373,6 +412,72 @@ static int read_block(struct zoomdem *zd, int z, int64_t x0, int64_t y0,
 	return 0;
 }
 
+/* Whether slot A is given up before slot B when a block of zoom Z is
+ * computed: an empty slot first, then a block of another zoom, then the
+ * block furthest up, and of those the one furthest left.  Windows read
+ * in a render's order, down and to the right, need those least: an LRU
+ * order would evict, block by block, the rows that the next window is
+ * about to read again when it holds fewer than a window's blocks. */
+static bool evict_before(const struct zoomdem *zd, int a, int b, int z)
+{
+	if (zd->bz[a] < 0 || zd->bz[b] < 0)
+		return zd->bz[a] < 0 && zd->bz[b] >= 0;
+	if ((zd->bz[a] != z) != (zd->bz[b] != z))
+		return zd->bz[a] != z;
+	if (zd->by[a] != zd->by[b])
+		return zd->by[a] < zd->by[b];
+	return zd->bx[a] < zd->bx[b];
+}
+
+/* Block (BX, BY) of zoom Z (pixels BX * ZOOMDEM_BLOCK .. of the global
+ * grid, inside the world), from the cache or computed into the slot
+ * given up first (evict_before()); its ZOOMDEM_BLOCK x ZOOMDEM_BLOCK pixels, rows
+ * ZOOMDEM_BLOCK apart, or NULL on an error. */
+static const float *cached_block(struct zoomdem *zd, int z, int64_t bx,
+                                 int64_t by)
+{
+	int free_slot = 0;
+	for (int k = 0; k < zd->nslots; k++) {
+		if (zd->bz[k] == z && zd->bx[k] == bx && zd->by[k] == by)
+			return zd->cache + (size_t)k * ZOOMDEM_BLOCK * ZOOMDEM_BLOCK;
+		if (evict_before(zd, k, free_slot, z))
+			free_slot = k;
+	}
+	float *px = zd->cache + (size_t)free_slot * ZOOMDEM_BLOCK * ZOOMDEM_BLOCK;
+	zd->bz[free_slot] = -1;
+	if (read_block(zd, z, bx * ZOOMDEM_BLOCK, by * ZOOMDEM_BLOCK,
+	               ZOOMDEM_BLOCK, ZOOMDEM_BLOCK, px, ZOOMDEM_BLOCK) != 0)
+		return NULL;
+	zd->bz[free_slot] = z;
+	zd->bx[free_slot] = bx;
+	zd->by[free_slot] = by;
+	return px;
+}
+
+/* The window's pixels inside the world, [IA, IB) x [JA, JB), through
+ * the cache's blocks. */
+static int read_cached(struct zoomdem *zd, int z, int64_t x0, int64_t y0,
+                       int64_t ia, int64_t ib, int64_t ja, int64_t jb,
+                       float *out, size_t stride)
+{
+	const int64_t B = ZOOMDEM_BLOCK;
+	for (int64_t by = ja / B; by * B < jb; by++)
+		for (int64_t bx = ia / B; bx * B < ib; bx++) {
+			const float *px = cached_block(zd, z, bx, by);
+			if (!px)
+				return -1;
+			int64_t c0 = bx * B > ia ? bx * B : ia;
+			int64_t c1 = (bx + 1) * B < ib ? (bx + 1) * B : ib;
+			int64_t r0 = by * B > ja ? by * B : ja;
+			int64_t r1 = (by + 1) * B < jb ? (by + 1) * B : jb;
+			for (int64_t r = r0; r < r1; r++)
+				memcpy(out + (size_t)(r - y0) * stride + (size_t)(c0 - x0),
+				       px + (size_t)(r - by * B) * B + (size_t)(c0 - bx * B),
+				       sizeof(float) * (size_t)(c1 - c0));
+		}
+	return 0;
+}
+
 int zoomdem_read(struct zoomdem *zd, int z, int64_t x0, int64_t y0, int w,
                  int h, float *out, size_t stride)
 {
@@ -387,6 +492,8 @@ int zoomdem_read(struct zoomdem *zd, int z, int64_t x0, int64_t y0, int w,
 	int64_t n = (int64_t)zd->tile_size << z;
 	int64_t ia = x0 > 0 ? x0 : 0, ib = x0 + w < n ? x0 + w : n;
 	int64_t ja = y0 > 0 ? y0 : 0, jb = y0 + h < n ? y0 + h : n;
+	if (zd->nslots > 0 && ia < ib && ja < jb)
+		return read_cached(zd, z, x0, y0, ia, ib, ja, jb, out, stride);
 	for (int64_t by = ja; by < jb; by += ZOOMDEM_BLOCK)
 		for (int64_t bx = ia; bx < ib; bx += ZOOMDEM_BLOCK) {
 			int bw = (int)(ib - bx < ZOOMDEM_BLOCK ? ib - bx : ZOOMDEM_BLOCK);

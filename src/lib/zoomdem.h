@@ -67,4 +67,15 @@ void zoomdem_free(struct zoomdem *zd);
 int zoomdem_read(struct zoomdem *zd, int z, int64_t x0, int64_t y0, int w,
                  int h, float *out, size_t stride);
 
+/* Keep up to BYTES of computed blocks (ZOOMDEM_BLOCK^2 floats each, the
+ * blocks of the global grid: [k B, (k + 1) B) on each axis) and reuse
+ * them, those of other zooms, then those furthest up, then furthest left
+ * given up first: windows that overlap and come down and to the right
+ * (a render's tiles and their halos) are then computed once where the
+ * cache holds what one band of windows shares with the next.  Reads go through whole
+ * blocks of the grid, which a window at DEM(z)'s whole tiles never
+ * wastes; the pixels are the same bits with or without.  0 (the default)
+ * keeps none; -1 with a message when out of memory. */
+int zoomdem_set_cache(struct zoomdem *zd, size_t bytes);
+
 #endif
