@@ -94,6 +94,7 @@ bench: all $(check_PROGRAMS)
 	$(srcdir)/tests/bench/effects
 	$(srcdir)/tests/bench/tune
 	$(srcdir)/tests/bench/ground
+	$(srcdir)/tests/bench/tiles
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
 	tests/bench/tune tests/bench/targets tests/bench/machine.sh tests/bench/ground tests/bench/bitexact \

@@ -54,17 +54,11 @@ expect_error "--tune -srcwin past the raster" 1 'srcwin window' -- \
 no_leftovers "$WORK/p.html" && ok "bad window leaves nothing" || bad "bad window left files"
 
 # ---- the page itself (browser) ----
-CHROMIUM=${CHROMIUM:-}
-if [ -z "$CHROMIUM" ]; then
-	for c in chromium chromium-browser google-chrome; do
-		if command -v "$c" > /dev/null 2>&1; then CHROMIUM=$c; break; fi
-	done
-fi
+find_chromium
 if [ -z "$CHROMIUM" ]; then
 	echo "SKIP: no chromium (Debian: apt-get install chromium) for the page's cases ($CASES error cases ran, $FAILS failed)"
 	exit 77
 fi
-export CHROMIUM
 need_shared_data
 
 # The CLI options of a fragment's settings.

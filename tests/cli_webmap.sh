@@ -17,17 +17,11 @@ WEBMAP=$SRCDIR/tests/webmap
 LEAFLET=${LEAFLET_DIST:-$TOOLS/webmap/npm/node_modules/leaflet/dist}
 BG=200,210,220          # the map's background, not a grey
 
-CHROMIUM=${CHROMIUM:-}
-if [ -z "$CHROMIUM" ]; then
-	for c in chromium chromium-browser google-chrome; do
-		if command -v "$c" > /dev/null 2>&1; then CHROMIUM=$c; break; fi
-	done
-fi
+find_chromium
 if [ -z "$CHROMIUM" ]; then
 	echo "SKIP: no chromium (Debian: apt-get install chromium)"
 	exit 77
 fi
-export CHROMIUM
 if [ ! -f "$LEAFLET/leaflet.js" ] || [ ! -f "$LEAFLET/leaflet.css" ]; then
 	echo "SKIP: no Leaflet in $LEAFLET (from the top of the build tree:"
 	echo "  npm install --prefix tests/webmap/npm --no-save --no-package-lock --no-audit --no-fund leaflet@1.9.4"

@@ -73,3 +73,15 @@ need_python() {
 		exit 77
 	fi
 }
+
+# CHROMIUM: as given, else the first of chromium, chromium-browser and
+# google-chrome on PATH; empty when there is none.  Exported.
+find_chromium() {
+	CHROMIUM=${CHROMIUM:-}
+	if [ -z "$CHROMIUM" ]; then
+		for c in chromium chromium-browser google-chrome; do
+			if command -v "$c" > /dev/null 2>&1; then CHROMIUM=$c; break; fi
+		done
+	fi
+	export CHROMIUM
+}

@@ -1,4 +1,5 @@
 /* job.c - the render job of the command line's options. */
+#include <stdlib.h>
 #include <string.h>
 
 #include "exshade.h"
@@ -97,4 +98,22 @@ void job_compose(const struct options *o, const struct render_job *job,
 	k->plane_z = job->heights ? n++ : -1;
 	k->plane_extra = n;
 	k->extra = render_planes(job) - n;
+}
+
+const float *job_composed(const struct compose *k, struct job_scratch *s,
+                          const float *c, size_t stride, size_t plane, int w,
+                          int h)
+{
+	size_t n = (size_t)w * (size_t)h * (size_t)compose_bands(k);
+	if (n > s->cap) {
+		free(s->v);
+		s->cap = 0;
+		if (!(s->v = malloc(n * sizeof(float)))) {
+			error_set("out of memory");
+			return NULL;
+		}
+		s->cap = n;
+	}
+	compose_block(k, c, stride, plane, w, h, s->v);
+	return s->v;
 }

@@ -43,4 +43,18 @@ void job_attention(const struct options *o, const double gt[6], int w, int h,
 void job_compose(const struct options *o, const struct render_job *job,
                  const struct colours *c, bool alpha, struct compose *k);
 
+/* A buffer of floats for composed blocks, grown as needed. */
+struct job_scratch {
+	float *v;
+	size_t cap;
+};
+
+/* The W x H block of the render's planes (plane P at C + P * PLANE, rows
+ * STRIDE apart) composed by K into S: its bands W * H floats apart, rows
+ * W apart; NULL (error_set()) when out of memory.  free(s->v) at the
+ * end. */
+const float *job_composed(const struct compose *k, struct job_scratch *s,
+                          const float *c, size_t stride, size_t plane, int w,
+                          int h);
+
 #endif

@@ -81,29 +81,8 @@ static int output_size(const struct options *o, const struct dem *d,
 struct sink {
 	const struct compose *compose;
 	struct output *out;
-	float *scratch;        /* the composed bands of one tile */
-	size_t cap;
-	int bands;
+	struct job_scratch scratch;   /* the composed bands of one tile */
 };
-
-/* The composed bands of a W x H block into the sink's scratch, grown as
- * needed; false when out of memory. */
-static bool composed(struct sink *s, const float *c, size_t stride,
-                     size_t plane, int w, int h)
-{
-	size_t n = (size_t)w * (size_t)h * (size_t)s->bands;
-	if (n > s->cap) {
-		free(s->scratch);
-		s->cap = 0;
-		if (!(s->scratch = malloc(n * sizeof(float)))) {
-			error_set("out of memory");
-			return false;
-		}
-		s->cap = n;
-	}
-	compose_block(s->compose, c, stride, plane, w, h, s->scratch);
-	return true;
-}
 
 /* A block composed and encoded (block_sink), then written (block_flush):
  * the render's job.block_sink and job.block_flush. */
@@ -113,10 +92,11 @@ static int block_sink(void *data, int x, int y, int w, int h,
 	struct sink *s = data;
 	if (compose_is_identity(s->compose))
 		return output_put_block(s->out, x, y, w, h, c, stride, plane);
-	if (!composed(s, c, stride, plane, w, h))
-		return -1;
-	return output_put_block(s->out, x, y, w, h, s->scratch, (size_t)w,
-	                        (size_t)w * (size_t)h);
+	const float *k = job_composed(s->compose, &s->scratch, c, stride, plane,
+	                              w, h);
+	return k ? output_put_block(s->out, x, y, w, h, k, (size_t)w,
+	                            (size_t)w * (size_t)h)
+	         : -1;
 }
 
 static int block_flush(void *data)
@@ -144,10 +124,10 @@ static int row_down(void *data, int y, const float *c, size_t plane)
 	struct sink *s = r->sink;
 	if (compose_is_identity(s->compose))
 		return overview_row(r->ov, y, c, plane, write_down, s->out);
-	if (!composed(s, c, plane, plane, r->ww, 1))
-		return -1;
-	return overview_row(r->ov, y, s->scratch, (size_t)r->ww, write_down,
-	                    s->out);
+	const float *k = job_composed(s->compose, &s->scratch, c, plane, plane,
+	                              r->ww, 1);
+	return k ? overview_row(r->ov, y, k, (size_t)r->ww, write_down, s->out)
+	         : -1;
 }
 
 /* JOB rendered into SINK: tile by tile, or (-outsize, -tr) averaged down
@@ -450,7 +430,7 @@ static int run(const struct options *o)
 	};
 	if (!(out = output_open(&spec)))
 		goto fail;
-	sink = (struct sink){ &compose, out, NULL, 0, nbands };
+	sink = (struct sink){ &compose, out, { NULL, 0 } };
 	interrupt_remove(output_temp_path(out), output_stage_path(out));
 	output_blocks(out, &job.align_w, &job.align_h);
 	/* Tiles must all carry the weight channel if any cell is nodata. */
@@ -506,7 +486,7 @@ fail:
 done:
 	if (out)
 		output_abort(out);
-	free(sink.scratch);
+	free(sink.scratch.v);
 	free_names(&names);
 	colours_free(&colours);
 	spacing_free(sp);

@@ -141,28 +141,18 @@ static int zoom_read(void *data, int x0, int y0, int w, int h, float *z,
 struct zoom_sink {
 	const struct compose *compose;
 	struct tilecut *cut;
-	float *scratch;
-	size_t cap;
-	int nbands;
+	struct job_scratch scratch;
 };
 
 static int zoom_sink_block(void *data, int x, int y, int w, int h,
                            const float *c, size_t stride, size_t plane)
 {
 	struct zoom_sink *s = data;
-	size_t n = (size_t)w * (size_t)h * (size_t)s->nbands;
-	if (n > s->cap) {
-		free(s->scratch);
-		s->cap = 0;
-		if (!(s->scratch = malloc(n * sizeof(float)))) {
-			error_set("out of memory");
-			return -1;
-		}
-		s->cap = n;
-	}
-	compose_block(s->compose, c, stride, plane, w, h, s->scratch);
-	return tilecut_block(s->cut, x, y, w, h, s->scratch, (size_t)w,
-	                     (size_t)w * (size_t)h);
+	const float *k = job_composed(s->compose, &s->scratch, c, stride, plane,
+	                              w, h);
+	return k ? tilecut_block(s->cut, x, y, w, h, k, (size_t)w,
+	                         (size_t)w * (size_t)h)
+	         : -1;
 }
 
 /* A zoom's render job, as for an ordinary render of DEM(z). */
@@ -310,7 +300,7 @@ static int render_zoom(struct pyramid *p, const struct zoom *zm,
 	};
 	if (!(cut = tilecut_new(&spec)))
 		goto done;
-	sink = (struct zoom_sink){ &zj.compose, cut, NULL, 0, zj.nbands };
+	sink = (struct zoom_sink){ &zj.compose, cut, { NULL, 0 } };
 	/* Spikes: the render goes on with the smoothing asked for (falling
 	 * back to exact as a raster render does would make a block's tiles
 	 * depend on the block), and says so. */
@@ -334,7 +324,7 @@ static int render_zoom(struct pyramid *p, const struct zoom *zm,
 	rc = 0;
 done:
 	tilecut_free(cut);
-	free(sink.scratch);
+	free(sink.scratch.v);
 	zoom_job_free(&zj);
 	colours_free(&own);
 	return rc;
