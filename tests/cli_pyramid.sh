@@ -211,6 +211,7 @@ grep -q '^  zooms    8-11' explain.txt && grep -q '^memory ' explain.txt &&
 expect_error "--zoom 14-11" 2 'MIN 14 is above MAX 11' -- --tiles --zoom 14-11 "$HILL" e.mbtiles
 expect_error "--zoom 31" 2 '--zoom' -- --tiles --zoom 3-31 "$HILL" e.mbtiles
 expect_error "--zoom x" 2 'not MIN-MAX|--zoom' -- --tiles --zoom x "$HILL" e.mbtiles
+expect_error "zooms too deep for a render" 1 'zoom 2[0-9]: DEM\(z\) is .* more than a render takes' -- --tiles --zoom 24-27 "$HILL" e.mbtiles
 expect_error "--tile-size 300" 2 'not 256 or 512' -- --tiles --tile-size 300 "$HILL" e.mbtiles
 expect_error "--tile-format jpg" 2 'not png or webp' -- --tiles --tile-format jpg "$HILL" e.mbtiles
 expect_error "--zoom without --tiles" 2 'applies only with --tiles' -- --zoom 3-4 "$HILL" e.tif

@@ -60,9 +60,9 @@ static double zoomdem_cache_bytes(const struct options *o, int w, int halo)
 	return fmin(fmax(band, least), o->mem_limit / 8);
 }
 
-/* The largest side of DEM(z) a render takes, in pixels: halos and
- * regions are added to it in int. */
-#define ZOOM_SIDE_MAX (1 << 30)
+/* The largest side of DEM(z) a render takes, in pixels (8192 tiles of
+ * 256): its spacing, four doubles a row, stays within 64 MiB. */
+#define ZOOM_SIDE_MAX (1 << 21)
 
 struct pyramid {
 	const struct options *o;
@@ -622,6 +622,19 @@ static int render_pyramid(struct pyramid *p, int *ticks)
 	const struct options *o = p->o;
 	if (output_ok(o->output) < 0)
 		return -1;
+	/* Each zoom's share of the progress: its pixels; every zoom checked
+	 * before anything is written. */
+	double total = 0, part[WEBMERC_MAX_ZOOM + 1] = { 0 };
+	for (int z = p->zmin; z <= p->zmax; z++) {
+		struct zoom zm;
+		if (!zoom_of(p, z, &zm))
+			continue;
+		if (zoom_size_ok(&zm) < 0)
+			return -1;
+		part[z] = (double)(zm.win.x1 - zm.win.x0 + 1) *
+		          (double)(zm.win.y1 - zm.win.y0 + 1);
+		total += part[z];
+	}
 	if (p->zmax > p->plan.zn)
 		msg_warning("--zoom %d-%d: zooms above %d, the DEM's native zoom, "
 		            "have pixels finer than the DEM's", p->zmin, p->zmax,
@@ -645,15 +658,6 @@ static int render_pyramid(struct pyramid *p, int *ticks)
 	if (!(p->zd = zoomdem_new(p->d->ds, p->d->band_index, p->ts, 0,
 	                          p->threads)))
 		goto done;
-	/* Each zoom's share of the progress: its pixels. */
-	double total = 0, part[WEBMERC_MAX_ZOOM + 1] = { 0 };
-	for (int z = p->zmin; z <= p->zmax; z++) {
-		struct zoom zm;
-		if (zoom_of(p, z, &zm))
-			part[z] = (double)(zm.win.x1 - zm.win.x0 + 1) *
-			          (double)(zm.win.y1 - zm.win.y0 + 1);
-		total += part[z];
-	}
 	if (!(out = tileout_create(o->output, &meta)))
 		goto done;
 	interrupt_remove(tileout_temp_path(out), NULL);
