@@ -6,10 +6,12 @@ ACLOCAL_AMFLAGS = -I m4
 # accepts (configure.ac says why each).
 AM_CFLAGS = -std=c11 -Wall -Wextra -Wno-unused-parameter $(OPENMP_CFLAGS) \
 	$(OPT_CFLAGS) \
-	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS)
+	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS) \
+	$(SQLITE_CFLAGS)
 AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src/lib
 AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_FLAGS)
-CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) -lm
+CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) \
+	$(SQLITE_LIBS) -lm
 
 # The shading core (src/lib): never prints, never exits, knows nothing of
 # argv.  Its headers are the only ones the tests and the CLI include from
@@ -46,7 +48,11 @@ libexshade_a_SOURCES = \
 	src/lib/texture.h src/lib/texture.c \
 	src/lib/texture_transform.h src/lib/texture_transform.c \
 	src/lib/texture_fill.h src/lib/texture_fill.c \
-	src/lib/texture_tiles.c src/lib/texture_run.h src/lib/texture_run.c
+	src/lib/texture_tiles.c src/lib/texture_run.h src/lib/texture_run.c \
+	src/lib/webmerc.h src/lib/webmerc.c src/lib/zoomdem.h src/lib/zoomdem.c \
+	src/lib/tileimage.h src/lib/tileimage.c src/lib/mbtiles.h src/lib/mbtiles.c \
+	src/lib/xyzdir.h src/lib/xyzdir.c src/lib/tileout.h src/lib/tileout.c \
+	src/lib/tileblocks.h src/lib/tileblocks.c src/lib/tilecut.h src/lib/tilecut.c
 
 # The command line front end (src/cli): the only code that prints.
 bin_PROGRAMS = exshade
@@ -55,7 +61,8 @@ exshade_SOURCES = src/cli/main.c src/cli/opt.h src/cli/opt.c \
 	src/cli/opt_table.h src/cli/opt_table.c src/cli/opt_value.c \
 	src/cli/msg.h src/cli/msg.c \
 	src/cli/explain.h src/cli/explain.c src/cli/colours.h src/cli/colours.c \
-	src/cli/tune.h src/cli/tune.c
+	src/cli/tune.h src/cli/tune.c src/cli/job.h src/cli/job.c \
+	src/cli/interrupt.h src/cli/interrupt.c src/cli/pyramid.h src/cli/pyramid.c
 nodist_exshade_SOURCES = src/cli/tune_files.c
 exshade_LDADD = $(CORE_LIBS)
 
@@ -99,10 +106,11 @@ bench: all $(check_PROGRAMS)
 	$(srcdir)/tests/bench/ground
 	$(srcdir)/tests/bench/rvt
 	$(srcdir)/tests/bench/texture
+	$(srcdir)/tests/bench/tiles
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
 	tests/bench/tune tests/bench/targets tests/bench/machine.sh tests/bench/ground tests/bench/bitexact \
-	tests/bench/markdown.sh tests/bench/rvt tests/bench/texture doc/benchmarks.md \
+	tests/bench/markdown.sh tests/bench/rvt tests/bench/texture tests/bench/tiles doc/benchmarks.md \
 	doc/pictures.sh doc/tint-jacksboro.txt
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about
@@ -127,14 +135,14 @@ TSAN_CC = clang
 TSAN_FLAGS = -g -O1 -fsanitize=thread -fopenmp -fno-omit-frame-pointer -std=c11 \
 	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src/lib -I$(top_srcdir)/src/cli \
 	-fno-math-errno -fno-trapping-math -ffp-contract=off \
-	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS)
+	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS) $(SQLITE_CFLAGS)
 TSAN_TESTS = tests/cli_threaded.sh tests/cli_georef.sh tests/cli_pipes.sh
 tests/tsan/exshade: $(libexshade_a_SOURCES) $(exshade_SOURCES) $(nodist_exshade_SOURCES)
 	@mkdir -p tests/tsan
 	$(AM_V_CC)$(TSAN_CC) $(TSAN_FLAGS) -o $@ \
 		$(addprefix $(srcdir)/,$(filter %.c,$(libexshade_a_SOURCES) $(exshade_SOURCES))) \
 		$(nodist_exshade_SOURCES) \
-		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) -lm
+		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) $(SQLITE_LIBS) -lm
 check-tsan: all $(check_PROGRAMS) tests/tsan/exshade
 	@archer="$$($(TSAN_CC) -print-resource-dir)/../../libarcher.so"; \
 	test -f "$$archer" || { echo "check-tsan: $$archer not found (install libomp-14-dev)"; exit 1; }; \

@@ -14,7 +14,7 @@ PKG_PROG_PKG_CONFIG
 AS_IF([test "x$ac_cv_prog_cc_c11" = xno],
       [AC_MSG_ERROR([a C11 compiler is required])])
 
-# The three libraries exshade is built on, all found through pkg-config.
+# The libraries exshade is built on, all found through pkg-config.
 PKG_CHECK_MODULES([GDAL], [gdal >= 3.0], [],
   [AC_MSG_ERROR([GDAL (C API) not found: install libgdal-dev (Debian) or set PKG_CONFIG_PATH])])
 PKG_CHECK_MODULES([PROJ], [proj >= 6.0], [],
@@ -27,6 +27,9 @@ PKG_CHECK_MODULES([OPENEXR], [OpenEXR >= 3.1], [],
 # fftw3_omp is linked.
 PKG_CHECK_MODULES([FFTW], [fftw3 >= 3.3], [],
   [AC_MSG_ERROR([FFTW 3 (fftw3, double precision) not found: install libfftw3-dev (Debian)])])
+# MBTiles, the web map tiles' file, is an SQLite database.
+PKG_CHECK_MODULES([SQLITE], [sqlite3], [],
+  [AC_MSG_ERROR([SQLite 3 (sqlite3.h, for MBTiles) not found: install libsqlite3-dev (Debian)])])
 
 # geodesic.h ships with PROJ; make sure it is really there.
 save_CPPFLAGS=$CPPFLAGS
@@ -93,6 +96,7 @@ AC_MSG_NOTICE([
   PROJ:       $PROJ_LIBS
   OpenEXR:    $OPENEXR_LIBS
   FFTW:       $FFTW_LIBS
+  SQLite:     $SQLITE_LIBS
   OpenMP:     ${OPENMP_CFLAGS:-no}
   sanitizers: ${SAN_FLAGS:-none}
 ])

@@ -1,7 +1,8 @@
 # Unit tests of the pure parts of the core (tests/unit_*.c).
 UNIT_TESTS = tests/unit_normals tests/unit_spacing tests/unit_shade \
 	tests/unit_render tests/unit_colormap tests/unit_exr tests/unit_compose \
-	tests/unit_team tests/unit_horizon tests/unit_blend tests/unit_texture
+	tests/unit_team tests/unit_horizon tests/unit_blend tests/unit_texture \
+	tests/unit_webmerc tests/unit_mbtiles tests/unit_tilecut
 TESTS += $(UNIT_TESTS)
 check_PROGRAMS += $(UNIT_TESTS)
 
@@ -30,3 +31,9 @@ tests_unit_blend_LDADD = $(CORE_LIBS)
 tests_unit_texture_SOURCES = tests/unit_texture.c tests/ref_texture.c \
 	tests/ref_texture.h tests/unit.h
 tests_unit_texture_LDADD = $(CORE_LIBS)
+tests_unit_webmerc_SOURCES = tests/unit_webmerc.c tests/unit.h
+tests_unit_webmerc_LDADD = $(CORE_LIBS)
+tests_unit_mbtiles_SOURCES = tests/unit_mbtiles.c tests/unit.h
+tests_unit_mbtiles_LDADD = $(CORE_LIBS)
+tests_unit_tilecut_SOURCES = tests/unit_tilecut.c tests/unit.h
+tests_unit_tilecut_LDADD = $(CORE_LIBS)

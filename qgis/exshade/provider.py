@@ -14,6 +14,7 @@ from .shade import ShadeAlgorithm
 from .slope import SlopeAlgorithm
 from .svf import SkyViewAlgorithm
 from .texture import TextureAlgorithm
+from .tiles import TilePyramidAlgorithm
 from .tint import TintAlgorithm
 
 HERE = os.path.dirname(__file__)
@@ -60,7 +61,8 @@ class ExshadeProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802
         for alg in (ShadeAlgorithm(), ColourShadeAlgorithm(), TintAlgorithm(),
                     SkyViewAlgorithm(), OpennessAlgorithm(), SlopeAlgorithm(),
-                    LayeredAlgorithm(), TextureAlgorithm()):
+                    LayeredAlgorithm(), TextureAlgorithm(),
+                    TilePyramidAlgorithm()):
             self.addAlgorithm(alg)
 
     def supportedOutputRasterLayerExtensions(self):  # noqa: N802

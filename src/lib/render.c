@@ -54,7 +54,8 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	 * heights to the end; into the same buffer for multiscale ones, once
 	 * their finest field is made (prefetch_heights_done()). */
 	bool stacked = render_stacked(&j);
-	bool share = j.method->multiscale && !stacked, ahead = t.nx * t.ny > 1;
+	bool share = j.method->multiscale && !stacked;
+	bool ahead = t.nx * t.ny > 1 && !j.read_parallel;
 	/* Each tile is flushed while the next renders (tile_write). */
 	struct tile_write pending = { 0 };
 	if (stacked && render_horizon_halo(&j) < 0)
