@@ -611,16 +611,6 @@ const struct opt_entry opt_table[] = {
 	  "quarter of the smaller side)", { "focus-radius" }, 0,
 	  .take = take_positive, .at = OPT_AT(focus_radius),
 	  .hi = OPT_BIG },
-	{ NULL, "--detail", "ALPHA",
-	  "-m texture: the order of the fractional Laplacian, 0..2, or a "
-	  "fraction (default 2/3); higher shows finer detail", { "detail" }, 0,
-	  .take = take_ratio, .at = OPT_AT(detail), .lo = 0, .hi = 2,
-	  .has = OPT_HAS(has_detail) },
-	{ NULL, "--enhance", "E",
-	  "-m texture: the tone's contrast, c = 1/2 + 1/2 tanh(t 2^(E/2 - 1)), "
-	  "-20..20 (default 2)", { "enhance" }, 0,
-	  .take = take_number, .at = OPT_AT(enhance), .lo = -20, .hi = 20,
-	  .has = OPT_HAS(has_enhance) },
 	{ "Sky-view factor, openness, slope, layers", "--radius", "R",
 	  "the horizon search's radius: pixels of the finer direction of the "
 	  "centre row, or a ground distance (300m, 1.5km, 1000ft) (default 10)",
@@ -654,6 +644,16 @@ const struct opt_entry opt_table[] = {
 	  "aerial perspective: contrast fades toward lower ground, 0..1 "
 	  "(default 0: off)", { "aerial" }, 0,
 	  .take = take_number, .at = OPT_AT(aerial), .lo = 0, .hi = 1 },
+	{ "Texture shading", "--detail", "ALPHA",
+	  "-m texture: the order of the fractional Laplacian, 0..2, or a "
+	  "fraction (default 2/3); higher shows finer detail", { "detail" }, 0,
+	  .take = take_ratio, .at = OPT_AT(detail), .lo = 0, .hi = 2,
+	  .has = OPT_HAS(has_detail) },
+	{ NULL, "--enhance", "E",
+	  "-m texture: the tone's contrast, c = 1/2 + 1/2 tanh(t 2^(E/2 - 1)), "
+	  "-20..20 (default 2)", { "enhance" }, 0,
+	  .take = take_number, .at = OPT_AT(enhance), .lo = -20, .hi = 20,
+	  .has = OPT_HAS(has_enhance) },
 	{ "Colour", "--colormap", "NAME|FILE",
 	  "colour map of the shading: gray, gamma, gooch, or a gdaldem "
 	  "color-relief file of levels 0..1", { "colormap" }, 0,
