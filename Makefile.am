@@ -27,7 +27,7 @@ libexshade_a_SOURCES = \
 	src/lib/shade_toon.c src/lib/shade_exaggerated.c src/lib/shade_multidirectional.c \
 	src/lib/shade_combined.c src/lib/shade_igor.c src/lib/shade_curvature.c \
 	src/lib/shade_svf.c src/lib/shade_openness.c src/lib/shade_openness_negative.c \
-	src/lib/shade_slope.c \ \
+	src/lib/shade_slope.c \
 	src/lib/shade_texture.c \
 	src/lib/grid.h src/lib/grid.c \
 	src/lib/smooth.h src/lib/smooth.c src/lib/gauss.h src/lib/gauss.c \

@@ -15,6 +15,7 @@
 #include "exshade.h"
 #include "plan.h"
 #include "render.h"
+#include "stretch.h"
 
 struct check {
 	const float *z;
@@ -56,6 +57,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t size)
 	while (shade_methods[nm])
 		nm++;
 	const struct shade_method *m = shade_methods[d[2] % nm];
+	if (m->global)
+		return 0;   /* texture shading: texture_run's, not render_run's */
 	int nsm = 0;
 	while (smooth_methods[nsm])
 		nsm++;
@@ -69,6 +72,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t size)
 	int lights = (d[12] & 2) ? 2 : 1, heights = !!(d[12] & 4),
 	    layers = !!(d[12] & 8);
 	double az2 = d[13] * 360.0 / 256;
+	/* the horizon search: radius 1..12, 1..32 directions, noise 0..3 */
+	struct horizon_params hz = { 1 + d[14] % 12, 1 + d[15] % 32,
+	                             (d[14] >> 6) & 3 };
 	d += 16;
 	size -= 16;
 	size_t n = (size_t)w * h;
@@ -94,6 +100,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t size)
 		.mem_limit = mem, .lights = lights, .heights = heights,
 		.layers = layers,
 	};
+	if (shade_analytic(m)) {
+		/* as the command line makes them: one light (no 2D map), no
+		 * terms of eq. 5 */
+		job.lights = lights = 1;
+		job.layers = false;
+		job.horizon = hz;
+		job.ref = fmin(dx[h / 2], dy[h / 2]);
+		job.slope.zfactor = zf;
+		stretch_default(m->name, &job.stretch);
+	}
 	shade_light(az, alt, job.shade.l);
 	job.shade.a = a;
 	job.shade.eps = 1e-3;
