@@ -6,10 +6,12 @@ ACLOCAL_AMFLAGS = -I m4
 # accepts (configure.ac says why each).
 AM_CFLAGS = -std=c11 -Wall -Wextra -Wno-unused-parameter $(OPENMP_CFLAGS) \
 	$(OPT_CFLAGS) \
-	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
+	$(SAN_FLAGS) $(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS) \
+	$(SQLITE_CFLAGS)
 AM_CPPFLAGS = -D_GNU_SOURCE -I$(top_srcdir)/src/lib
 AM_LDFLAGS = $(OPENMP_CFLAGS) $(SAN_FLAGS)
-CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
+CORE_LIBS = libexshade.a $(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) \
+	$(SQLITE_LIBS) -lm
 
 # The shading core (src/lib): never prints, never exits, knows nothing of
 # argv.  Its headers are the only ones the tests and the CLI include from
@@ -26,6 +28,7 @@ libexshade_a_SOURCES = \
 	src/lib/shade_combined.c src/lib/shade_igor.c src/lib/shade_curvature.c \
 	src/lib/shade_svf.c src/lib/shade_openness.c src/lib/shade_openness_negative.c \
 	src/lib/shade_slope.c \
+	src/lib/shade_texture.c \
 	src/lib/grid.h src/lib/grid.c \
 	src/lib/smooth.h src/lib/smooth.c src/lib/gauss.h src/lib/gauss.c \
 	src/lib/convolve_variant.h src/lib/smooth_exact.c \
@@ -41,7 +44,15 @@ libexshade_a_SOURCES = \
 	src/lib/principal.h src/lib/principal.c src/lib/overview.h src/lib/overview.c \
 	src/lib/timing.h src/lib/timing.c \
 	src/lib/horizon.h src/lib/horizon.c src/lib/stretch.h src/lib/stretch.c \
-	src/lib/blend.h src/lib/blend.c src/lib/aerial.h src/lib/aerial.c
+	src/lib/blend.h src/lib/blend.c src/lib/aerial.h src/lib/aerial.c \
+	src/lib/texture.h src/lib/texture.c \
+	src/lib/texture_transform.h src/lib/texture_transform.c \
+	src/lib/texture_fill.h src/lib/texture_fill.c \
+	src/lib/texture_tiles.c src/lib/texture_run.h src/lib/texture_run.c \
+	src/lib/webmerc.h src/lib/webmerc.c src/lib/zoomdem.h src/lib/zoomdem.c \
+	src/lib/tileimage.h src/lib/tileimage.c src/lib/mbtiles.h src/lib/mbtiles.c \
+	src/lib/xyzdir.h src/lib/xyzdir.c src/lib/tileout.h src/lib/tileout.c \
+	src/lib/tileblocks.h src/lib/tileblocks.c src/lib/tilecut.h src/lib/tilecut.c
 
 # The command line front end (src/cli): the only code that prints.
 bin_PROGRAMS = exshade
@@ -50,7 +61,8 @@ exshade_SOURCES = src/cli/main.c src/cli/opt.h src/cli/opt.c \
 	src/cli/opt_table.h src/cli/opt_table.c src/cli/opt_value.c \
 	src/cli/msg.h src/cli/msg.c \
 	src/cli/explain.h src/cli/explain.c src/cli/colours.h src/cli/colours.c \
-	src/cli/tune.h src/cli/tune.c
+	src/cli/tune.h src/cli/tune.c src/cli/job.h src/cli/job.c \
+	src/cli/interrupt.h src/cli/interrupt.c src/cli/pyramid.h src/cli/pyramid.c
 nodist_exshade_SOURCES = src/cli/tune_files.c
 exshade_LDADD = $(CORE_LIBS)
 
@@ -93,10 +105,12 @@ bench: all $(check_PROGRAMS)
 	$(srcdir)/tests/bench/tune
 	$(srcdir)/tests/bench/ground
 	$(srcdir)/tests/bench/rvt
+	$(srcdir)/tests/bench/texture
+	$(srcdir)/tests/bench/tiles
 .PHONY: bench
 EXTRA_DIST += tests/bench/accuracy tests/bench/scale tests/bench/effects \
 	tests/bench/tune tests/bench/targets tests/bench/machine.sh tests/bench/ground tests/bench/bitexact \
-	tests/bench/markdown.sh tests/bench/rvt doc/benchmarks.md \
+	tests/bench/markdown.sh tests/bench/rvt tests/bench/texture tests/bench/tiles doc/benchmarks.md \
 	doc/pictures.sh doc/tint-jacksboro.txt
 
 # The CLI tests with exshade under valgrind's memcheck (slow: about
@@ -121,14 +135,14 @@ TSAN_CC = clang
 TSAN_FLAGS = -g -O1 -fsanitize=thread -fopenmp -fno-omit-frame-pointer -std=c11 \
 	-D_GNU_SOURCE -DPACKAGE_VERSION='"$(PACKAGE_VERSION)"' -I$(top_srcdir)/src/lib -I$(top_srcdir)/src/cli \
 	-fno-math-errno -fno-trapping-math -ffp-contract=off \
-	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS)
+	$(GDAL_CFLAGS) $(PROJ_CFLAGS) $(OPENEXR_CFLAGS) $(FFTW_CFLAGS) $(SQLITE_CFLAGS)
 TSAN_TESTS = tests/cli_threaded.sh tests/cli_georef.sh tests/cli_pipes.sh
 tests/tsan/exshade: $(libexshade_a_SOURCES) $(exshade_SOURCES) $(nodist_exshade_SOURCES)
 	@mkdir -p tests/tsan
 	$(AM_V_CC)$(TSAN_CC) $(TSAN_FLAGS) -o $@ \
 		$(addprefix $(srcdir)/,$(filter %.c,$(libexshade_a_SOURCES) $(exshade_SOURCES))) \
 		$(nodist_exshade_SOURCES) \
-		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) -lm
+		$(GDAL_LIBS) $(PROJ_LIBS) $(OPENEXR_LIBS) $(FFTW_LIBS) $(SQLITE_LIBS) -lm
 check-tsan: all $(check_PROGRAMS) tests/tsan/exshade
 	@archer="$$($(TSAN_CC) -print-resource-dir)/../../libarcher.so"; \
 	test -f "$$archer" || { echo "check-tsan: $$archer not found (install libomp-14-dev)"; exit 1; }; \
@@ -168,17 +182,19 @@ FUZZ_CORE = src/lib/error.c src/lib/mem.c src/lib/normals.c src/lib/plan.c \
 	src/lib/render.c src/lib/render_plan.c src/lib/render_single.c \
 	src/lib/render_multiscale.c src/lib/render_stack.c src/lib/region.c \
 	src/lib/prefetch.c src/lib/attention.c src/lib/principal.c src/lib/timing.c \
-	src/lib/horizon.c src/lib/stretch.c src/lib/blend.c src/lib/aerial.c
+	src/lib/horizon.c src/lib/stretch.c src/lib/blend.c src/lib/aerial.c \
+	src/lib/shade_texture.c src/lib/texture.c src/lib/texture_transform.c \
+	src/lib/texture_fill.c src/lib/texture_tiles.c src/lib/texture_run.c
 fuzz:
 	mkdir -p tests/fuzz/bin tests/fuzz/run/options tests/fuzz/run/render \
 		tests/fuzz/run/colormap
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_options \
 		$(srcdir)/tests/fuzz/fuzz_options.c $(srcdir)/src/cli/opt.c \
 		$(srcdir)/src/cli/opt_table.c $(srcdir)/src/cli/opt_value.c $(srcdir)/src/cli/msg.c \
-		$(addprefix $(srcdir)/,$(FUZZ_CORE)) $(GDAL_LIBS) -lm
+		$(addprefix $(srcdir)/,$(FUZZ_CORE)) $(GDAL_LIBS) $(FFTW_LIBS) -lm
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_render \
 		$(srcdir)/tests/fuzz/fuzz_render.c $(addprefix $(srcdir)/,$(FUZZ_CORE)) \
-		$(GDAL_LIBS) -lm
+		$(GDAL_LIBS) $(FFTW_LIBS) -lm
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o tests/fuzz/bin/fuzz_colormap \
 		$(srcdir)/tests/fuzz/fuzz_colormap.c $(srcdir)/src/lib/colormap.c \
 		$(srcdir)/src/lib/error.c -lm

@@ -1,7 +1,8 @@
 #!/bin/sh
 # The QGIS Processing provider through qgis_process (skips without QGIS):
 # its algorithms are listed, and each, run with some settings, writes what
-# exshade writes with the same options, bit for bit, on the sample, on a
+# exshade writes with the same options, bit for bit (the Tile pyramid's
+# MBTiles file byte for byte), on the sample, on a
 # DEM in degrees (n43) and on one with nodata (Luxembourg); a bad
 # parameter fails with exshade's own message and leaves no output; the
 # provider's setting for the program's path is used.
@@ -10,7 +11,7 @@
 SAME="$QGIS_PYTHON $SRCDIR/qgis/tests/samepixels.py"
 
 qp list > "$WORK/list" 2>&1
-for alg in shade colour2d tint svf openness slope layered; do
+for alg in shade colour2d tint svf openness slope layered texture tiles; do
 	if grep -q "exshade:$alg" "$WORK/list"; then ok "qgis_process list: exshade:$alg"
 	else bad "qgis_process list: no exshade:$alg"; sed 's/^/    /' "$WORK/list"; fi
 done
@@ -23,6 +24,13 @@ for p in INPUT OUTPUT METHOD BAND AZIMUTH ALTITUDE ZFACTOR ALG SCALE EXAGGERATIO
 done
 if [ -z "$missing" ]; then ok "qgis_process help exshade:shade: every parameter"
 else bad "qgis_process help exshade:shade: missing$missing"; fi
+qp help exshade:texture > "$WORK/help" 2>&1
+missing=
+for p in INPUT OUTPUT DETAIL ENHANCE BAND ZFACTOR SCALE COLORMAP TINT OUTPUT_TYPE; do
+	grep -q "^$p:" "$WORK/help" || missing="$missing $p"
+done
+if [ -z "$missing" ]; then ok "qgis_process help exshade:texture: every parameter"
+else bad "qgis_process help exshade:texture: missing$missing"; fi
 
 # same NAME DEM ALG 'QGIS PARAMS' 'CLI OPTIONS' [EXT]: the plugin's output
 # equals the command's, bit for bit (every band, types, georeferencing).
@@ -51,6 +59,11 @@ same "sample, curvature (a left to exshade: 3)" "$S" shade "METHOD=curvature" "-
 same "sample, PNG output" "$S" shade "" "-of PNG" png
 same "sample, alpha, Float32" "$S" shade "ALPHA=true OUTPUT_TYPE=Float32" "-alpha -ot Float32"
 same "sample, gooch colour map" "$S" shade "COLORMAP=gooch" "--colormap gooch"
+same "sample, texture shading" "$S" texture "" "-m texture"
+same "sample, texture, detail 1, enhance 4, Float32" "$S" texture \
+	"DETAIL=1 ENHANCE=4 OUTPUT_TYPE=Float32" "-m texture --detail 1 --enhance 4 -ot Float32"
+same "sample, texture, explicit defaults pass nothing" "$S" texture \
+	"DETAIL=0.6666666666666666 ENHANCE=2 ZFACTOR=1 SCALE=0 BAND=1" "-m texture"
 same "sample, explicit defaults pass nothing" "$S" shade \
 	"METHOD=exaggerated AZIMUTH=315 ALTITUDE=45 ZFACTOR=1 SCALE=0 SCALES=0 POWER=-0.5 SIGMA=1 CONTRAST=1 SMOOTH=pyramid PRINCIPAL=0 OUTPUT_TYPE=Byte BAND=1 ALG=Horn" ""
 # Sky-view factor, Openness, Slope (Float32 by default: the quantity)
@@ -112,8 +125,54 @@ if [ -d "$SHARED_DATA" ]; then
 	same "n43, slope, scale" "$N43" slope "SCALE=111120" "-m slope -s 111120 -ot Float32"
 	same "Luxembourg (nodata), vat" "$LUX" layered "PRESET=vat" "--preset vat"
 	same "Luxembourg, negative openness" "$LUX" openness "OPENNESS=openness-negative" "-m openness-negative -ot Float32"
+	same "n43, texture, detail 1.5, UInt16" "$N43" texture "DETAIL=1.5 OUTPUT_TYPE=UInt16" \
+		"-m texture --detail 1.5 -ot UInt16"
+	same "Luxembourg (nodata), texture, alpha, Float32" "$LUX" texture \
+		"ALPHA=true OUTPUT_TYPE=Float32" "-m texture -alpha -ot Float32"
+	same "Luxembourg, texture, tint" "$LUX" texture "TINT=$WORK/tint.txt ENHANCE=3" \
+		"-m texture --tint $WORK/tint.txt --enhance 3"
 else
 	echo "# $SHARED_DATA not found: the n43 and Luxembourg cases are not run"
+fi
+
+# Tile pyramid: the MBTiles file exshade --tiles writes, byte for byte.
+# tiles NAME 'QGIS PARAMS' 'CLI OPTIONS'
+tiles() {
+	local name=$1 qparams=$2 cli=$3
+	n=$((n + 1))
+	local q="$WORK/q$n.mbtiles" c="$WORK/c$n.mbtiles"
+	# shellcheck disable=SC2086
+	if ! eval qp run exshade:tiles -- INPUT="$S" $qparams OUTPUT="$q" > "$WORK/qp.out" 2>&1; then
+		bad "$name: qgis_process run exshade:tiles failed"; sed 's/^/    /' "$WORK/qp.out"; return
+	fi
+	# shellcheck disable=SC2086
+	if ! eval '"$EXSHADE" -q --tiles' $cli '"$S" "$c"' > "$WORK/cli.out" 2>&1; then
+		bad "$name: exshade --tiles $cli failed"; sed 's/^/    /' "$WORK/cli.out"; return
+	fi
+	if cmp -s "$q" "$c"; then
+		ok "$name: exshade:tiles $qparams = exshade --tiles $cli, byte for byte"
+	else
+		bad "$name: exshade:tiles $qparams and exshade --tiles $cli differ"
+	fi
+}
+tiles "sample pyramid, defaults" "" ""
+tiles "sample pyramid, zooms, 512 px, webp, name, E, lambert" \
+	"ZOOM=11-13 TILE_SIZE=512 TILE_FORMAT=webp TILE_NAME=hill ZOOM_EXAGGERATION=1.5 METHOD=lambert AZIMUTH=300" \
+	"--zoom 11-13 --tile-size 512 --tile-format webp --tile-name hill --zoom-exaggeration 1.5 -m lambert -az 300"
+tiles "sample pyramid, gooch colour map, explicit defaults pass nothing" \
+	"ZOOM=12-13 COLORMAP=gooch TILE_SIZE=256 TILE_FORMAT=png ZOOM_EXAGGERATION=0" \
+	"--zoom 12-13 --colormap gooch"
+if GDAL_PAM_ENABLED=NO gdalinfo "$WORK/q$n.mbtiles" 2> /dev/null | grep -q '^Driver: MBTiles'; then
+	ok "the pyramid opens as a raster (GDAL's MBTiles driver)"
+else
+	bad "GDAL does not open the pyramid"
+fi
+rc=0
+qp run exshade:tiles -- INPUT="$S" OUTPUT="$WORK/pyramid.tif" > "$WORK/qp.out" 2>&1 || rc=$?
+if [ "$rc" -ne 0 ] && grep -q 'name it NAME.mbtiles' "$WORK/qp.out" && [ ! -e "$WORK/pyramid.tif" ]; then
+	ok "exshade:tiles into a .tif: refused, saying so"
+else
+	bad "exshade:tiles into a .tif: status $rc:"; sed 's/^/    /' "$WORK/qp.out"
 fi
 
 # A bad parameter: exshade's own message, exit status not 0, no output.

@@ -3,7 +3,8 @@ options table, the exshade command line made from the parameters (as
 QGIS's GdalAlgorithm.getConsoleCommands does for GDAL's tools), the run.
 
 Each algorithm (shade.py, colour2d.py, tint.py, svf.py, openness.py,
-slope.py, layered.py) only names itself and lists its options:
+slope.py, layered.py,
+texture.py) only names itself and lists its options:
 OPTION_KEYS, OVERRIDES for a default or a required parameter of its own,
 and FIXED for arguments it always passes (its method).
 """
@@ -171,8 +172,8 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             return opts.number_text(v)
         return v
 
-    def arguments(self, parameters, context):
-        """exshade's arguments for PARAMETERS (without the program)."""
+    def input_layer(self, parameters, context):
+        """The INPUT layer, which exshade reads through GDAL."""
         layer = self.parameterAsRasterLayer(parameters, self.INPUT, context)
         if layer is None:
             raise QgsProcessingException(self.invalidRasterError(parameters, self.INPUT))
@@ -180,7 +181,20 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             raise QgsProcessingException(
                 'exshade reads rasters through GDAL; {} is a {} layer: save '
                 'it as a GeoTIFF first'.format(layer.name(), layer.providerType()))
+        return layer
+
+    def arguments(self, parameters, context):
+        """exshade's arguments for PARAMETERS (without the program)."""
+        layer = self.input_layer(parameters, context)
         output = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        args, extra = self.option_arguments(parameters, context, layer)
+        fmt = output_format(output)
+        if fmt:
+            args += ['-of', fmt]
+        return args + extra + [layer.source(), output], output
+
+    def option_arguments(self, parameters, context, layer):
+        """The options' arguments, and the extra command-line text's."""
         chosen = []
         for key in self.OPTION_KEYS:
             o = opts.BY_KEY[key]
@@ -206,10 +220,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
                     args += [o.flag, spec]
             else:
                 args += [o.flag, v]
-        fmt = output_format(output)
-        if fmt:
-            args += ['-of', fmt]
-        return args + extra + [layer.source(), output], output
+        return args, extra
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         args, output = self.arguments(parameters, context)

@@ -18,7 +18,7 @@ dialog, so its error message (and its limits) are the ones the user sees.
 # exshade's default where there is one.
 METHODS = ('exaggerated', 'toon', 'cosine', 'lambert', 'multidirectional',
            'combined', 'igor', 'curvature', 'svf', 'openness',
-           'openness-negative', 'slope')
+           'openness-negative', 'slope', 'texture')
 # The shadings (the lit methods) and the two openness methods: parts of it.
 SHADINGS = METHODS[:8]
 OPENNESS = ('openness', 'openness-negative')
@@ -29,6 +29,7 @@ OUTPUT_TYPES = ('Byte', 'UInt16', 'Float32')
 COLORMAPS = ('gray', 'gamma', 'gooch')
 COLORMAPS_2D = ('duotone', 'gray2d')
 BLENDS = ('multiply', 'soft')
+TILE_FORMATS = ('png', 'webp')
 
 
 class Option:
@@ -177,6 +178,15 @@ OPTIONS = [
            'gone (default: a quarter of the raster\'s smaller side); only '
            'with a focus point. 0 leaves it to exshade.', default=0, auto=0,
            advanced=True),
+    Option('DETAIL', '--detail', 'number', 'Detail alpha',
+           'The order alpha of the fractional Laplacian, 0..2 (default 2/3, '
+           'Brown\'s usual value): 0 gives the heights themselves, '
+           'normalised; the larger, the finer the detail that shows; 2 is '
+           'the Laplacian.', default=2.0 / 3),
+    Option('ENHANCE', '--enhance', 'number', 'Enhance E (the tone\'s contrast)',
+           'The tone\'s contrast E, -20..20 (default 2; typically -4 to '
+           '10): c = 1/2 + 1/2 tanh(t 2^(E/2 - 1)). It does not change t, '
+           'the Float32 output.', default=2),
     Option('COLORMAP', '--colormap', 'enum', 'Colour map of the shading',
            '1D colour map of the shading c: gray, gamma or gooch (not set: '
            'the plain grey levels). See Colour, two lights and tints.',
@@ -215,6 +225,25 @@ OPTIONS = [
            'Creation options passed to the driver, as in gdal_translate '
            '(NAME=VALUE, several separated by |). GeoTIFF is tiled unless '
            'TILED or BLOCKYSIZE is given.', advanced=True),
+    Option('ZOOM', '--zoom', 'string', 'Zooms (MIN-MAX, empty for automatic)',
+           'The pyramid\'s zooms, MIN-MAX or one zoom, 0..30 (default: from '
+           'the DEM\'s native zoom down to the zoom where it fits in one '
+           'tile). See Web map tiles in exshade(1).'),
+    Option('TILE_SIZE', '--tile-size', 'int', 'Tile size in pixels (256 or 512)',
+           'Tile side in pixels, 256 or 512 (default 256).', default=256),
+    Option('TILE_FORMAT', '--tile-format', 'enum', 'Tile image format',
+           'png (the default: grey, or RGB with a colour map or a tint, with '
+           'alpha) or webp (lossless RGBA).', default='png',
+           choices=TILE_FORMATS),
+    Option('ZOOM_EXAGGERATION', '--zoom-exaggeration', 'number',
+           'Zoom exaggeration E per zoom below the native one, 0 for automatic',
+           'The z factor is multiplied by E for each zoom below the DEM\'s '
+           'native zoom, > 0 (default 2^0.3 = 1.2311, the slope gain per '
+           'zoom of MapLibre\'s hillshade; 1 for none). 0 leaves it to '
+           'exshade.', default=0, auto=0),
+    Option('TILE_NAME', '--tile-name', 'string', 'Name of the pyramid',
+           'The pyramid\'s name in the MBTiles metadata and its attribution '
+           '(default: the input file\'s name without its extension).'),
     Option('EXTRA', '', 'extra', 'Additional command-line parameters',
            'Further exshade options, as on the command line (for example '
            '--mem-limit 2G -j 2); see exshade(1).', advanced=True),
@@ -231,6 +260,10 @@ SHADING = ['METHOD', 'BAND', 'AZIMUTH', 'ALTITUDE', 'ZFACTOR', 'ALG', 'SCALE',
            'EXAGGERATION', 'SCALES', 'POWER', 'SIGMA', 'CONTRAST', 'SMOOTH',
            'PRINCIPAL', 'FOCUS', 'FOCUS_RADIUS']
 OUTPUT = ['ALPHA', 'OUTPUT_TYPE', 'CREATION_OPTIONS', 'EXTRA']
+# Texture shading's: no light, no slopes, no scales.
+TEXTURE = ['DETAIL', 'ENHANCE', 'BAND', 'ZFACTOR', 'SCALE']
+# A pyramid's own (exshade --tiles), before its shading and colour options.
+TILES = ['ZOOM', 'TILE_SIZE', 'TILE_FORMAT', 'ZOOM_EXAGGERATION', 'TILE_NAME']
 
 
 def is_default(option, value):

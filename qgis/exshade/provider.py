@@ -13,6 +13,8 @@ from .openness import OpennessAlgorithm
 from .shade import ShadeAlgorithm
 from .slope import SlopeAlgorithm
 from .svf import SkyViewAlgorithm
+from .texture import TextureAlgorithm
+from .tiles import TilePyramidAlgorithm
 from .tint import TintAlgorithm
 
 HERE = os.path.dirname(__file__)
@@ -59,7 +61,8 @@ class ExshadeProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802
         for alg in (ShadeAlgorithm(), ColourShadeAlgorithm(), TintAlgorithm(),
                     SkyViewAlgorithm(), OpennessAlgorithm(), SlopeAlgorithm(),
-                    LayeredAlgorithm()):
+                    LayeredAlgorithm(), TextureAlgorithm(),
+                    TilePyramidAlgorithm()):
             self.addAlgorithm(alg)
 
     def supportedOutputRasterLayerExtensions(self):  # noqa: N802

@@ -18,6 +18,7 @@
 #include "plan.h"
 #include "prefetch.h"
 #include "render_parts.h"
+#include "texture_run.h"
 #include "timing.h"
 
 int render_planes(const struct render_job *job)
@@ -28,6 +29,8 @@ int render_planes(const struct render_job *job)
 int render_run(const struct render_job *job, render_sink sink, void *data,
                GDALProgressFunc progress, void *progress_data)
 {
+	if (job->method->global)
+		return texture_run(job, sink, data, progress, progress_data);
 	struct prefetch pf = { 0 };
 	struct render_job j = *job;
 	struct tiles t;
@@ -54,7 +57,8 @@ int render_run(const struct render_job *job, render_sink sink, void *data,
 	 * heights to the end; into the same buffer for multiscale ones, once
 	 * their finest field is made (prefetch_heights_done()). */
 	bool stacked = render_stacked(&j);
-	bool share = j.method->multiscale && !stacked, ahead = t.nx * t.ny > 1;
+	bool share = j.method->multiscale && !stacked;
+	bool ahead = t.nx * t.ny > 1 && !j.read_parallel;
 	/* Each tile is flushed while the next renders (tile_write). */
 	struct tile_write pending = { 0 };
 	if (!band ||

@@ -15,6 +15,7 @@
 #include "shade.h"
 #include "stretch.h"
 #include "smooth.h"
+#include "texture.h"
 #include "tiles.h"
 
 /* Fills the W x H rectangle at (X0, Y0) of the raster with heights, NaN
@@ -108,6 +109,11 @@ struct render_job {
 	const float *z;
 	render_reader read;
 	void *read_data;
+	/* READ computes its heights on the threads itself (zoomdem.h): each
+	 * tile's are then read on the calling thread before it renders, not
+	 * beside the render (prefetch.h), whose loops would wait on its long
+	 * pieces. */
+	bool read_parallel;
 	/* Whether any cell may be nodata: then the weight channel is carried
 	 * everywhere, so that every tile computes alike.  Ignored with Z, which
 	 * is scanned. */
@@ -132,6 +138,11 @@ struct render_job {
 	render_block_flush block_flush;   /* or NULL: the sink writes */
 	double band_bytes, tile_bytes;
 	int align_w, align_h;
+	/* A global method (texture shading, texture_run.h): its detail,
+	 * enhancement, spacing (dx, dy 0: the middle rows' of DX, DY), tone
+	 * (else plane 0 is t) and row gains; the render sets zscale (the z
+	 * factor), zmin and zmax (the whole raster's). */
+	struct texture_params texture;
 };
 
 /* Whether smoothed scale I (1 .. b) is needed: some term that uses n_I

@@ -8,6 +8,7 @@
 enum spacing_kind {
 	SPACING_PROJECTED,   /* |pw| * linear unit */
 	SPACING_GEOGRAPHIC,  /* geodesic, per row */
+	SPACING_MERCATOR,    /* +proj=merc: geodesic per row, as in degrees */
 	SPACING_SCALE,       /* -s given */
 	SPACING_NONE,        /* no CRS, no -s: pixel units = vertical units */
 };
@@ -77,5 +78,14 @@ void spacing_round(struct spacing *s);
  * = between the points DLAT/2 north and south, on ellipsoid (A, F). */
 void spacing_geodesic_row(double a, double f, double lat, double dlon,
                           double dlat, double *dx, double *dy);
+
+/* The one spacing of an operator that cannot vary by row (texture
+ * shading, method.md section 9), for the raster of S with geotransform GT
+ * and CRS SRS: in degrees, section 1's at the latitude of the middle of
+ * the raster's extent (ymin + ymax) / 2; else the spacing of its middle,
+ * the middle row's (the mean of the two middle rows' for an even
+ * count). */
+void spacing_middle(const struct spacing *s, const double gt[6],
+                    OGRSpatialReferenceH srs, double *dx, double *dy);
 
 #endif
