@@ -1,7 +1,8 @@
 #!/bin/sh
 # The QGIS Processing provider through qgis_process (skips without QGIS):
 # its algorithms are listed, and each, run with some settings, writes what
-# exshade writes with the same options, bit for bit, on the sample, on a
+# exshade writes with the same options, bit for bit (the Tile pyramid's
+# MBTiles file byte for byte), on the sample, on a
 # DEM in degrees (n43) and on one with nodata (Luxembourg); a bad
 # parameter fails with exshade's own message and leaves no output; the
 # provider's setting for the program's path is used.
@@ -10,7 +11,7 @@
 SAME="$QGIS_PYTHON $SRCDIR/qgis/tests/samepixels.py"
 
 qp list > "$WORK/list" 2>&1
-for alg in shade colour2d tint texture; do
+for alg in shade colour2d tint svf openness slope layered texture tiles; do
 	if grep -q "exshade:$alg" "$WORK/list"; then ok "qgis_process list: exshade:$alg"
 	else bad "qgis_process list: no exshade:$alg"; sed 's/^/    /' "$WORK/list"; fi
 done
@@ -65,6 +66,24 @@ same "sample, texture, explicit defaults pass nothing" "$S" texture \
 	"DETAIL=0.6666666666666666 ENHANCE=2 ZFACTOR=1 SCALE=0 BAND=1" "-m texture"
 same "sample, explicit defaults pass nothing" "$S" shade \
 	"METHOD=exaggerated AZIMUTH=315 ALTITUDE=45 ZFACTOR=1 SCALE=0 SCALES=0 POWER=-0.5 SIGMA=1 CONTRAST=1 SMOOTH=pyramid PRINCIPAL=0 OUTPUT_TYPE=Byte BAND=1 ALG=Horn" ""
+# Sky-view factor, Openness, Slope (Float32 by default: the quantity)
+# and Layered relief (the vat preset as a choice).
+same "sample, sky-view factor" "$S" svf "" "-m svf -ot Float32"
+same "sample, sky-view factor, every option" "$S" svf \
+	"RADIUS=300m DIRECTIONS=24 NOISE=2 STRETCH=0.7,1 AERIAL=0.5 ZFACTOR=2 OUTPUT_TYPE=Byte" \
+	"-m svf --radius 300m --directions 24 --noise-removal 2 --stretch 0.7,1 --aerial 0.5 -z 2"
+same "sample, openness" "$S" openness "" "-m openness -ot Float32"
+same "sample, negative openness, Byte" "$S" openness "OPENNESS=openness-negative RADIUS=12 OUTPUT_TYPE=Byte" \
+	"-m openness-negative --radius 12"
+same "sample, slope" "$S" slope "" "-m slope -ot Float32"
+same "sample, slope, ZT, UInt16" "$S" slope "ALG=ZevenbergenThorne OUTPUT_TYPE=UInt16 STRETCH=0,30" \
+	"-m slope -alg ZevenbergenThorne -ot UInt16 --stretch 0,30"
+same "sample, layered relief (vat)" "$S" layered "PRESET=vat" "--preset vat"
+same "sample, layered relief, nothing set" "$S" layered "" ""
+same "sample, layered relief, Horn under the preset" "$S" layered "PRESET=vat ALG=Horn ALTITUDE=45" "--preset vat -alg Horn -alt 45"
+same "sample, layers over exaggerated shading, aerial" "$S" layered \
+	"BOTTOM=exaggerated LAYERS='svf:multiply:0.5 slope:soft:0.3:0:40' AERIAL=0.6 RADIUS=15" \
+	"-m exaggerated --layer svf:multiply:0.5 --layer slope:soft:0.3:0:40 --aerial 0.6 --radius 15"
 
 if [ -d "$SHARED_DATA" ]; then
 	# copies, as for the sample: QGIS wrote n43.tif.aux.xml into the
@@ -102,6 +121,10 @@ if [ -d "$SHARED_DATA" ]; then
 		"-alpha -ot Float32 --smooth exact"
 	same "Luxembourg, two lights" "$LUX" colour2d "AZIMUTH=300 AZIMUTH2=30" "--colormap2d duotone -az 300 -az2 30"
 	same "Luxembourg, tint" "$LUX" tint "TINT=$WORK/tint.txt" "--tint $WORK/tint.txt"
+	same "n43, sky-view factor" "$N43" svf "DIRECTIONS=12" "-m svf --directions 12 -ot Float32"
+	same "n43, slope, scale" "$N43" slope "SCALE=111120" "-m slope -s 111120 -ot Float32"
+	same "Luxembourg (nodata), vat" "$LUX" layered "PRESET=vat" "--preset vat"
+	same "Luxembourg, negative openness" "$LUX" openness "OPENNESS=openness-negative" "-m openness-negative -ot Float32"
 	same "n43, texture, detail 1.5, UInt16" "$N43" texture "DETAIL=1.5 OUTPUT_TYPE=UInt16" \
 		"-m texture --detail 1.5 -ot UInt16"
 	same "Luxembourg (nodata), texture, alpha, Float32" "$LUX" texture \
@@ -110,6 +133,46 @@ if [ -d "$SHARED_DATA" ]; then
 		"-m texture --tint $WORK/tint.txt --enhance 3"
 else
 	echo "# $SHARED_DATA not found: the n43 and Luxembourg cases are not run"
+fi
+
+# Tile pyramid: the MBTiles file exshade --tiles writes, byte for byte.
+# tiles NAME 'QGIS PARAMS' 'CLI OPTIONS'
+tiles() {
+	local name=$1 qparams=$2 cli=$3
+	n=$((n + 1))
+	local q="$WORK/q$n.mbtiles" c="$WORK/c$n.mbtiles"
+	# shellcheck disable=SC2086
+	if ! eval qp run exshade:tiles -- INPUT="$S" $qparams OUTPUT="$q" > "$WORK/qp.out" 2>&1; then
+		bad "$name: qgis_process run exshade:tiles failed"; sed 's/^/    /' "$WORK/qp.out"; return
+	fi
+	# shellcheck disable=SC2086
+	if ! eval '"$EXSHADE" -q --tiles' $cli '"$S" "$c"' > "$WORK/cli.out" 2>&1; then
+		bad "$name: exshade --tiles $cli failed"; sed 's/^/    /' "$WORK/cli.out"; return
+	fi
+	if cmp -s "$q" "$c"; then
+		ok "$name: exshade:tiles $qparams = exshade --tiles $cli, byte for byte"
+	else
+		bad "$name: exshade:tiles $qparams and exshade --tiles $cli differ"
+	fi
+}
+tiles "sample pyramid, defaults" "" ""
+tiles "sample pyramid, zooms, 512 px, webp, name, E, lambert" \
+	"ZOOM=11-13 TILE_SIZE=512 TILE_FORMAT=webp TILE_NAME=hill ZOOM_EXAGGERATION=1.5 METHOD=lambert AZIMUTH=300" \
+	"--zoom 11-13 --tile-size 512 --tile-format webp --tile-name hill --zoom-exaggeration 1.5 -m lambert -az 300"
+tiles "sample pyramid, gooch colour map, explicit defaults pass nothing" \
+	"ZOOM=12-13 COLORMAP=gooch TILE_SIZE=256 TILE_FORMAT=png ZOOM_EXAGGERATION=0" \
+	"--zoom 12-13 --colormap gooch"
+if GDAL_PAM_ENABLED=NO gdalinfo "$WORK/q$n.mbtiles" 2> /dev/null | grep -q '^Driver: MBTiles'; then
+	ok "the pyramid opens as a raster (GDAL's MBTiles driver)"
+else
+	bad "GDAL does not open the pyramid"
+fi
+rc=0
+qp run exshade:tiles -- INPUT="$S" OUTPUT="$WORK/pyramid.tif" > "$WORK/qp.out" 2>&1 || rc=$?
+if [ "$rc" -ne 0 ] && grep -q 'name it NAME.mbtiles' "$WORK/qp.out" && [ ! -e "$WORK/pyramid.tif" ]; then
+	ok "exshade:tiles into a .tif: refused, saying so"
+else
+	bad "exshade:tiles into a .tif: status $rc:"; sed 's/^/    /' "$WORK/qp.out"
 fi
 
 # A bad parameter: exshade's own message, exit status not 0, no output.

@@ -2,9 +2,11 @@
 options table, the exshade command line made from the parameters (as
 QGIS's GdalAlgorithm.getConsoleCommands does for GDAL's tools), the run.
 
-Each algorithm (shade.py, colour2d.py, tint.py, texture.py) only names
-itself and lists its options: OPTION_KEYS, OVERRIDES for a default or a
-required parameter of its own, and FIXED_ARGS for what it always passes.
+Each algorithm (shade.py, colour2d.py, tint.py, svf.py, openness.py,
+slope.py, layered.py,
+texture.py) only names itself and lists its options:
+OPTION_KEYS, OVERRIDES for a default or a required parameter of its own,
+and FIXED for arguments it always passes (its method).
 """
 
 import os
@@ -41,8 +43,10 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
     DISPLAY_NAME = ''
     SUMMARY = ''
     OPTION_KEYS = []
-    OVERRIDES = {}      # key -> {'default': ..., 'optional': bool}
-    FIXED_ARGS = []     # passed first, always (-m texture)
+    # key -> {'default': ..., 'optional': bool, 'always': bool (passed
+    # whenever set: exshade's own default depends on other options)}
+    OVERRIDES = {}
+    FIXED = []          # arguments always passed first (-m svf)
 
     def tr(self, text):
         return QCoreApplication.translate('exshade', text)
@@ -126,7 +130,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             # GDAL provider's widget for creation options
             p.setMetadata({'widget_wrapper': {
                 'class': 'processing.algs.gdal.ui.RasterOptionsWidget.RasterOptionsWidgetWrapper'}})
-        else:  # 'string', 'extra'
+        else:  # 'string', 'layers', 'extra'
             p = QgsProcessingParameterString(o.key, label, defaultValue=default,
                                              optional=optional)
         p.setHelp(self.tr(o.help))
@@ -158,15 +162,18 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             v = self.parameterAsFile(parameters, key, context)
         else:
             v = self.parameterAsString(parameters, key, context)
-        forced = key in self.OVERRIDES and not self.OVERRIDES[key].get('optional', True)
+        over = self.OVERRIDES.get(key, {})
+        forced = key in self.OVERRIDES and not over.get('optional', True)
+        if over.get('always') and v not in (None, ''):
+            forced = True
         if not forced and opts.is_default(o, v):
             return None
         if o.kind in ('number', 'int', 'band'):
             return opts.number_text(v)
         return v
 
-    def arguments(self, parameters, context):
-        """exshade's arguments for PARAMETERS (without the program)."""
+    def input_layer(self, parameters, context):
+        """The INPUT layer, which exshade reads through GDAL."""
         layer = self.parameterAsRasterLayer(parameters, self.INPUT, context)
         if layer is None:
             raise QgsProcessingException(self.invalidRasterError(parameters, self.INPUT))
@@ -174,7 +181,20 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
             raise QgsProcessingException(
                 'exshade reads rasters through GDAL; {} is a {} layer: save '
                 'it as a GeoTIFF first'.format(layer.name(), layer.providerType()))
+        return layer
+
+    def arguments(self, parameters, context):
+        """exshade's arguments for PARAMETERS (without the program)."""
+        layer = self.input_layer(parameters, context)
         output = self.parameterAsOutputLayer(parameters, self.OUTPUT, context)
+        args, extra = self.option_arguments(parameters, context, layer)
+        fmt = output_format(output)
+        if fmt:
+            args += ['-of', fmt]
+        return args + extra + [layer.source(), output], output
+
+    def option_arguments(self, parameters, context, layer):
+        """The options' arguments, and the extra command-line text's."""
         chosen = []
         for key in self.OPTION_KEYS:
             o = opts.BY_KEY[key]
@@ -184,7 +204,7 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
         # a file given for a map replaces its name (--colormap2d)
         files = {o.flag for o, v in chosen if o.kind == 'file'}
         chosen = [(o, v) for o, v in chosen if o.kind == 'file' or o.flag not in files]
-        args, extra = list(self.FIXED_ARGS), []
+        args, extra = list(self.FIXED), []
         for o, v in chosen:
             if o.kind == 'bool':
                 if v:
@@ -195,12 +215,12 @@ class ExshadeAlgorithm(QgsProcessingAlgorithm):
                         args += ['-co', co.strip()]
             elif o.kind == 'extra':
                 extra = shlex.split(v)
+            elif o.kind == 'layers':
+                for spec in v.split():
+                    args += [o.flag, spec]
             else:
                 args += [o.flag, v]
-        fmt = output_format(output)
-        if fmt:
-            args += ['-of', fmt]
-        return args + extra + [layer.source(), output], output
+        return args, extra
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         args, output = self.arguments(parameters, context)

@@ -8,8 +8,13 @@ from qgis.core import QgsProcessingProvider
 
 from .colour2d import ColourShadeAlgorithm
 from .executable import SETTING
+from .layered import LayeredAlgorithm
+from .openness import OpennessAlgorithm
 from .shade import ShadeAlgorithm
+from .slope import SlopeAlgorithm
+from .svf import SkyViewAlgorithm
 from .texture import TextureAlgorithm
+from .tiles import TilePyramidAlgorithm
 from .tint import TintAlgorithm
 
 HERE = os.path.dirname(__file__)
@@ -55,7 +60,9 @@ class ExshadeProvider(QgsProcessingProvider):
 
     def loadAlgorithms(self):  # noqa: N802
         for alg in (ShadeAlgorithm(), ColourShadeAlgorithm(), TintAlgorithm(),
-                    TextureAlgorithm()):
+                    SkyViewAlgorithm(), OpennessAlgorithm(), SlopeAlgorithm(),
+                    LayeredAlgorithm(), TextureAlgorithm(),
+                    TilePyramidAlgorithm()):
             self.addAlgorithm(alg)
 
     def supportedOutputRasterLayerExtensions(self):  # noqa: N802

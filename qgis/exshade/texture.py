@@ -18,7 +18,7 @@ class TextureAlgorithm(ExshadeAlgorithm):
                'texture under Methods in exshade(1).')
     OPTION_KEYS = opts.TEXTURE + ['COLORMAP', 'GAMMA', 'TINT', 'BLEND'] + \
         opts.OUTPUT
-    FIXED_ARGS = ['-m', 'texture']
+    FIXED = ['-m', 'texture']
 
     def tags(self):
         return self.tr('texture,relief,shading,drainage,dem,terrain').split(',')

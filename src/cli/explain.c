@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "explain.h"
+#include "horizon.h"
 #include "plan.h"
 #include "texture_run.h"
 
@@ -23,6 +24,11 @@ static const char *spacing_how(const struct spacing *sp, char *buf, size_t n)
 	switch (sp->kind) {
 	case SPACING_PROJECTED:
 		snprintf(buf, n, "projected, %.10g m per CRS unit", sp->unit);
+		break;
+	case SPACING_MERCATOR:
+		snprintf(buf, n, "Mercator: rows are parallels, geodesic per row on "
+		         "the CRS ellipsoid (a = %.3f m, 1/f = %.9g)", sp->a,
+		         sp->f > 0 ? 1.0 / sp->f : 0.0);
 		break;
 	case SPACING_GEOGRAPHIC:
 		snprintf(buf, n, "geodesic per row on the CRS ellipsoid "
@@ -49,7 +55,8 @@ static void explain_widths(const struct spacing *sp,
                            const struct render_job *job)
 {
 	int h = sp->height, rows[3] = { 0, h / 2, h - 1 }, nr = 3;
-	bool by_row = sp->kind == SPACING_GEOGRAPHIC && h > 1;
+	bool by_row = (sp->kind == SPACING_GEOGRAPHIC ||
+	               sp->kind == SPACING_MERCATOR) && h > 1;
 	const char *unit = sp->kind == SPACING_SCALE || sp->kind == SPACING_NONE
 	                       ? "u" : "m";
 	printf("widths     round on the ground: a pixel of sigma(px) is %.6g %s "
@@ -113,6 +120,62 @@ static const char *heights_how(const struct spacing *sp, const char *unit,
 	return buf;
 }
 
+static void explain_stretch(const struct stretch *s)
+{
+	printf("tone %.6g..%.6g%s", s->lo, s->hi, s->invert ? " inverted" : "");
+}
+
+/* The analytic methods and the layers (method.md 10-12). */
+static void explain_stack(const struct options *o, const struct render_job *job)
+{
+	if (!render_stacked(job))
+		return;
+	const double *l = job->shade.l;
+	if (shade_analytic(job->method)) {
+		printf("values     %s; ", job->quantity
+		       ? "Float32: the quantity itself" : "the");
+		explain_stretch(&job->stretch);
+		printf("\n");
+	}
+	bool search = shade_horizon(job->method), lit = false;
+	for (int k = 0; k < job->nlayers; k++) {
+		search = search || shade_horizon(job->layer[k].method);
+		lit = lit || !shade_analytic(job->layer[k].method);
+	}
+	if (search) {
+		const struct horizon_params *h = &job->horizon;
+		int steps = (int)floor(3 * (h->radius - horizon_rmin(h)) + 1e-9) + 1;
+		printf("search     R = %.6g px of %.6g m (%.6g m), %d directions "
+		       "counter-clockwise from north, noise removal %d: steps %g .. "
+		       "%.6g px, %d per direction\n", h->radius, job->ref,
+		       h->radius * job->ref, h->directions, h->noise,
+		       horizon_rmin(h), h->radius, steps);
+	}
+	if (job->nlayers > 0) {
+		printf("layers     over the bottom %s, bottom to top:\n",
+		       job->method->name);
+		for (int k = 0; k < job->nlayers; k++) {
+			const struct render_layer *ly = &job->layer[k];
+			printf("  %2d  %-17s %-10s opacity %-5g ", k + 1, ly->method->name,
+			       blend_mode_name(ly->mode), ly->opacity);
+			explain_stretch(&ly->stretch);
+			printf("\n");
+		}
+		if (lit)
+			printf("           shading layers lit at azimuth %g, altitude %g: "
+			       "l = (%.6f, %.6f, %.6f)\n", o->azimuth, o->altitude, l[0],
+			       l[1], l[2]);
+	}
+	if (job->aerial > 0)
+		printf("aerial     S = %g: contrast times (1 - S) + S u, u = (z - zmin) "
+		       "/ (zmax - zmin) over the whole raster's heights (read once "
+		       "before the render)\n", job->aerial);
+	if (o->preset)
+		printf("preset     %s: RVT's VAT for general terrain%s\n", o->preset,
+		       o->type == GDT_Byte && !output_is_exr(o->format)
+		           ? "; Byte in RVT's encoding, max(1, trunc(255.9999 c))" : "");
+}
+
 /* The colour map, the tint and the output's bands. */
 static void explain_colour(const struct options *o, const struct compose *k,
                            const struct output_band *bands, int nbands)
@@ -130,12 +193,13 @@ static void explain_colour(const struct options *o, const struct compose *k,
 	printf("\n");
 }
 
-static void explain_window(const struct render_job *job)
+static void explain_window(const struct options *o,
+                           const struct render_job *job)
 {
 	int ww = job->ww ? job->ww : job->w, wh = job->ww ? job->wh : job->h;
 	if (ww != job->w || wh != job->h)
-		printf("window     %d %d %d %d (pixels of the input)\n", job->wx0,
-		       job->wy0, ww, wh);
+		printf("window     %d %d %d %d (pixels of %s)\n", job->wx0,
+		       job->wy0, ww, wh, o->tiles ? "DEM(z)" : "the input");
 }
 
 static void explain_file(const struct options *o)
@@ -146,15 +210,14 @@ static void explain_file(const struct options *o)
 		                                                    : o->type));
 }
 
-/* What a global method's run ends with: colour, bands, window, file. */
+/* What a global method's run ends with: colour, bands, window. */
 static void explain_output(const struct options *o,
                            const struct render_job *job,
                            const struct compose *k,
                            const struct output_band *bands, int nbands)
 {
 	explain_colour(o, k, bands, nbands);
-	explain_window(job);
-	explain_file(o);
+	explain_window(o, job);
 }
 
 /* -m texture: the operator, its spacing, and the passes of the plan. */
@@ -239,18 +302,27 @@ static void explain_texture(const struct options *o, const struct dem *d,
 		printf("           (more than the limit: the smallest tiles)\n");
 }
 
-void explain_print(const struct options *o, const struct dem *d,
-                   const struct spacing *sp, const struct render_job *job,
-                   bool scales_from_size, const struct compose *k,
-                   const struct output_band *bands, int nbands)
+/* The input's lines. */
+static void explain_input(const struct options *o, const struct dem *d)
 {
 	char buf[512];
-	double lo, hi;
 	printf("input      %s: %d x %d, band %d, %s", o->input, d->width,
 	       d->height, d->band_index, GDALGetDataTypeName(d->type));
 	if (d->has_nodata)
 		printf(", nodata %.10g", d->nodata);
 	printf("\ncrs        %s\n", dem_crs_name(d, buf, sizeof buf));
+}
+
+/* The render's lines: spacing, heights, method, passes, bands, tiles and
+ * memory; D's band unit. */
+static void explain_render(const struct options *o, const struct dem *d,
+                           const struct spacing *sp,
+                           const struct render_job *job,
+                           bool scales_from_size, const struct compose *k,
+                           const struct output_band *bands, int nbands)
+{
+	char buf[512];
+	double lo, hi;
 	printf("spacing    %s\n", spacing_how(sp, buf, sizeof buf));
 	spacing_range(sp, sp->dx, &lo, &hi);
 	printf("  dx       %.6g to %.6g\n", lo, hi);
@@ -265,7 +337,9 @@ void explain_print(const struct options *o, const struct dem *d,
 		explain_output(o, job, k, bands, nbands);
 		return;
 	}
-	if (job->method->curved)
+	if (shade_analytic(job->method))
+		; /* not lit: explain_stack() says what it measures */
+	else if (job->method->curved)
 		printf("gain       a = %g (the light is not used)\n", job->shade.a);
 	else
 		printf("light      azimuth %g, altitude %g: l = (%.6f, %.6f, %.6f)\n",
@@ -312,11 +386,18 @@ void explain_print(const struct options *o, const struct dem *d,
 	} else if (job->method == &shade_toon) {
 		printf("gain       a = %g\n", job->shade.a);
 	}
+	explain_stack(o, job);
 	/* The passes over each tile, in order. */
 	int lights = job->lights == 2 ? 2 : 1;
-	printf("passes     slopes (%s)%s once\n",
-	       job->zt ? "Zevenbergen-Thorne" : "Horn",
-	       job->method->curved ? " and second differences" : "");
+	bool slopes = !shade_horizon(job->method);
+	for (int k = 0; k < job->nlayers; k++)
+		slopes = slopes || !shade_horizon(job->layer[k].method);
+	if (slopes)
+		printf("passes     slopes (%s)%s once\n",
+		       job->zt ? "Zevenbergen-Thorne" : "Horn",
+		       job->method->curved ? " and second differences" : "");
+	else
+		printf("passes     no slopes\n");
 	if (job->method->multiscale) {
 		int scales = 0, terms = 0;
 		for (int i = 1; i <= job->shade.b; i++) {
@@ -329,9 +410,27 @@ void explain_print(const struct options *o, const struct dem *d,
 			printf("           shading light %d: %d detail terms and the "
 			       "base coat%s\n", i, terms,
 			       job->layers ? ", each kept as a layer" : "");
-	} else {
+	} else if (!shade_analytic(job->method)) {
 		for (int i = 1; i <= lights; i++)
 			printf("           shading light %d: %s\n", i, job->method->name);
+	}
+	if (render_stacked(job)) {
+		bool q[3] = { false, false, false };
+		for (int k = 0; k <= job->nlayers; k++) {
+			const struct shade_method *m = k ? job->layer[k - 1].method
+			                                 : job->method;
+			if (shade_horizon(m))
+				q[m->measure - SHADE_SVF] = true;
+		}
+		if (q[0] || q[1] || q[2])
+			printf("           horizon search, once for%s%s%s, on the heights "
+			       "mirrored at the raster's edges\n", q[0] ? " svf" : "",
+			       q[1] ? " openness" : "", q[2] ? " openness-negative" : "");
+		printf("           the stack, row by row: %s%d layer%s%s\n",
+		       shade_analytic(job->method) || !job->method->multiscale
+		           ? "the bottom, " : "", job->nlayers,
+		       job->nlayers == 1 ? "" : "s",
+		       job->aerial > 0 ? ", aerial perspective" : "");
 	}
 	if (job->principal > 0 && job->method->multiscale)
 		printf("           principal directions: curvature of each n_{i+1}, "
@@ -353,12 +452,93 @@ void explain_print(const struct options *o, const struct dem *d,
 	explain_colour(o, k, bands, nbands);
 	struct tiles t;
 	render_plan(job, &t);
-	explain_window(job);
+	explain_window(o, job);
 	printf("tiles      %d x %d of %d x %d, halo %d px, regions %d x %d\n",
 	       t.nx, t.ny, t.tw, t.th, t.halo, t.rw, t.rh);
+	int hh = render_horizon_halo(job);
+	if (hh > 0)
+		printf("  halo     the horizon search reaches %d px%s\n", hh,
+		       job->method->multiscale ? "; the halo is the wider of it and "
+		                                 "the smoothing's" : "");
+	if (o->tiles || o->list_blocks)
+		return;
 	printf("memory     about %.1f MiB for tiles and %.1f MiB of GDAL block "
 	       "cache (--mem-limit %.0f MiB)\n", t.peak / (1024.0 * 1024.0),
 	       opt_render_cache(o->mem_limit) / (1024.0 * 1024.0),
 	       o->mem_limit / (1024.0 * 1024.0));
+}
+
+void explain_print(const struct options *o, const struct dem *d,
+                   const struct spacing *sp, const struct render_job *job,
+                   bool scales_from_size, const struct compose *k,
+                   const struct output_band *bands, int nbands)
+{
+	explain_input(o, d);
+	explain_render(o, d, sp, job, scales_from_size, k, bands, nbands);
 	explain_file(o);
+}
+
+void explain_pyramid(const struct options *o, const struct dem *d,
+                     const struct explain_pyramid *p,
+                     const struct spacing *sp, const struct render_job *job,
+                     bool scales_from_size, const struct compose *k,
+                     const struct output_band *bands, int nbands)
+{
+	const double mib = 1024.0 * 1024.0;
+	explain_input(o, d);
+	printf("pyramid    Web Mercator (EPSG:3857) tiles of %d px, every zoom "
+	       "rendered from DEM(z), the DEM averaged onto its grid\n",
+	       p->tile_size);
+	printf("  bounds   %.6f to %.6f E, %.6f to %.6f N (WGS 84)\n", p->west,
+	       p->east, p->south, p->north);
+	printf("  native   zoom %d: the largest z with res(z) cos(%.4f) >= %.6g m, "
+	       "the ground pixel at the centre\n", p->zn, p->lat_c, p->ground);
+	printf("  zooms    %d-%d%s\n", p->zmin, p->zmax,
+	       o->has_zoom ? " (--zoom)"
+	                   : " (default: the native zoom down to the one where "
+	                     "the DEM fits in a tile)");
+	printf("  z factor -z %g times E^(%d - z) below zoom %d, E = %.10g%s\n",
+	       o->zfactor, p->zn, p->zn, p->e,
+	       o->has_zoom_exaggeration ? " (--zoom-exaggeration)"
+	                                : " (2^0.3, MapLibre's gain per zoom)");
+	printf("  zoom  res m/px  tiles x         tiles y          tiles  "
+	       "DEM(z) px        gain       b  halo  render tiles     blocks\n");
+	long long all = 0, blocks = 0;
+	double peak = 0;
+	for (int i = 0; i < p->nzooms; i++) {
+		const struct explain_zoom *z = &p->zooms[i];
+		long long n = (z->wx1 - z->wx0 + 1) * (z->wy1 - z->wy0 + 1);
+		char tx[40], ty[40], rt[40], px[40];
+		snprintf(tx, sizeof tx, "%lld-%lld", z->wx0, z->wx1);
+		snprintf(ty, sizeof ty, "%lld-%lld", z->wy0, z->wy1);
+		snprintf(px, sizeof px, "%d x %d", z->w, z->h);
+		snprintf(rt, sizeof rt, "%d x %d of %d", z->plan.nx, z->plan.ny,
+		         z->plan.tw);
+		printf("  %4d  %8.3f  %-14s  %-15s  %5lld  %-15s  %7.4f  %4d  %4d  "
+		       "%-15s  %6lld\n", z->z, z->res, tx, ty, n, px, z->gain, z->b,
+		       z->plan.halo, rt, z->blocks);
+		all += n;
+		blocks += z->blocks;
+		peak = z->plan.peak > peak ? z->plan.peak : peak;
+	}
+	printf("  tiles    %lld at most (no tile is written for empty ground)%s\n",
+	       all, p->block ? ", of --block's range" : "");
+	printf("blocks     %lld jobs of at most %d x %d tiles (--list-blocks "
+	       "prints them)\n", blocks, p->block_side, p->block_side);
+	if (job) {
+		printf("render     of zoom %d (the deepest), as of every zoom with "
+		       "its own size:\n", p->zmax);
+		explain_render(o, d, sp, job, scales_from_size, k, bands, nbands);
+	}
+	printf("memory     about %.1f MiB for the largest zoom's render tiles "
+	       "and rows of tiles, %.1f MiB for reading DEM(z), %.1f MiB of "
+	       "GDAL block cache (--mem-limit %.0f MiB)\n", peak / mib,
+	       p->strips / mib, opt_render_cache(o->mem_limit) / mib,
+	       o->mem_limit / mib);
+	if (o->output)
+		printf("output     %s: %s of %s tiles%s\n", o->output,
+		       p->mbtiles ? "an MBTiles 1.3 file" : "an XYZ folder "
+		                                            "{z}/{x}/{y}",
+		       p->format, p->mbtiles ? ", written under a temporary name "
+		                               "and renamed when complete" : "");
 }

@@ -1,6 +1,5 @@
 /* main.c - exshade: exaggerated shaded relief from a DEM. */
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,11 +19,15 @@
 #include "dem.h"
 #include "exshade.h"
 #include "explain.h"
+#include "horizon.h"
+#include "interrupt.h"
+#include "job.h"
 #include "msg.h"
 #include "opt.h"
 #include "output.h"
 #include "overview.h"
 #include "plan.h"
+#include "pyramid.h"
 #include "render.h"
 #include "spacing.h"
 #include "texture_run.h"
@@ -40,39 +43,13 @@ static int same_file(const char *a, const char *b)
 	return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-/* Interrupted (Ctrl-C, kill): remove the temporary OUTPUT, then die of
- * the same signal.  Only async-signal-safe calls here. */
-static char temp_path[4096], stage_path[4096];
-
-/* The steepest |slope| real terrain has, with margin (see the warning). */
-#define STEEPEST_TERRAIN 100.0
-
-static void on_signal(int sig)
-{
-	if (temp_path[0])
-		unlink(temp_path);
-	if (stage_path[0])
-		unlink(stage_path);
-	signal(sig, SIG_DFL);
-	raise(sig);
-}
-
-static void remove_temp_on_signal(const char *path, const char *stage)
-{
-	snprintf(temp_path, sizeof temp_path, "%s", path ? path : "");
-	snprintf(stage_path, sizeof stage_path, "%s", stage ? stage : "");
-	signal(SIGINT, on_signal);
-	signal(SIGTERM, on_signal);
-	signal(SIGHUP, on_signal);
-}
-
-/* The --tune page's temporary file, for the same handler. */
+/* The --tune page's temporary file, for the signal handler. */
 static void tune_temp(const char *path)
 {
 	if (path)
-		remove_temp_on_signal(path, NULL);
+		interrupt_remove(path, NULL);
 	else
-		temp_path[0] = '\0';
+		interrupt_clear();
 }
 
 /* The output grid (-outsize, -tr): OW x OH pixels over the window,
@@ -106,29 +83,8 @@ static int output_size(const struct options *o, const struct dem *d,
 struct sink {
 	const struct compose *compose;
 	struct output *out;
-	float *scratch;        /* the composed bands of one tile */
-	size_t cap;
-	int bands;
+	struct job_scratch scratch;   /* the composed bands of one tile */
 };
-
-/* The composed bands of a W x H block into the sink's scratch, grown as
- * needed; false when out of memory. */
-static bool composed(struct sink *s, const float *c, size_t stride,
-                     size_t plane, int w, int h)
-{
-	size_t n = (size_t)w * (size_t)h * (size_t)s->bands;
-	if (n > s->cap) {
-		free(s->scratch);
-		s->cap = 0;
-		if (!(s->scratch = malloc(n * sizeof(float)))) {
-			error_set("out of memory");
-			return false;
-		}
-		s->cap = n;
-	}
-	compose_block(s->compose, c, stride, plane, w, h, s->scratch);
-	return true;
-}
 
 /* A block composed and encoded (block_sink), then written (block_flush):
  * the render's job.block_sink and job.block_flush. */
@@ -138,10 +94,11 @@ static int block_sink(void *data, int x, int y, int w, int h,
 	struct sink *s = data;
 	if (compose_is_identity(s->compose))
 		return output_put_block(s->out, x, y, w, h, c, stride, plane);
-	if (!composed(s, c, stride, plane, w, h))
-		return -1;
-	return output_put_block(s->out, x, y, w, h, s->scratch, (size_t)w,
-	                        (size_t)w * (size_t)h);
+	const float *k = job_composed(s->compose, &s->scratch, c, stride, plane,
+	                              w, h);
+	return k ? output_put_block(s->out, x, y, w, h, k, (size_t)w,
+	                            (size_t)w * (size_t)h)
+	         : -1;
 }
 
 static int block_flush(void *data)
@@ -169,10 +126,10 @@ static int row_down(void *data, int y, const float *c, size_t plane)
 	struct sink *s = r->sink;
 	if (compose_is_identity(s->compose))
 		return overview_row(r->ov, y, c, plane, write_down, s->out);
-	if (!composed(s, c, plane, plane, r->ww, 1))
-		return -1;
-	return overview_row(r->ov, y, s->scratch, (size_t)r->ww, write_down,
-	                    s->out);
+	const float *k = job_composed(s->compose, &s->scratch, c, plane, plane,
+	                              r->ww, 1);
+	return k ? overview_row(r->ov, y, k, (size_t)r->ww, write_down, s->out)
+	         : -1;
 }
 
 /* JOB rendered into SINK: tile by tile, or (-outsize, -tr) averaged down
@@ -232,77 +189,11 @@ static int window(const struct options *o, const struct dem *d, int win[4])
 	return 0;
 }
 
-/* The smoothing's ground (method.md 3b): the widths round on the
- * ground, from the whole raster's spacing, and sigma1 in pixels of its
- * reference spacing (--sigma in ground units divided by it). */
-static int make_ground(const struct options *o, const struct dem *d,
-                       const struct spacing *sp, struct ground *gr,
-                       double *sigma1)
+/* -m texture's parameters (method.md 9): one spacing for the whole
+ * raster, from its middle. */
+static void texture_params(const struct options *o, const struct dem *d,
+                           const struct spacing *sp, struct render_job *job)
 {
-	ground_init(gr, d->width, d->height, sp->fx, sp->fy);
-	*sigma1 = o->sigma_unit > 0 ? o->sigma * o->sigma_unit / sp->ref
-	                            : o->sigma;
-	if (!(*sigma1 > 0 && *sigma1 <= 1e6)) {
-		error_set("--sigma %g%s is %g pixels of %g m: out of range "
-		          "(greater than 0, at most 1e6 pixels)", o->sigma,
-		          o->sigma_suffix, *sigma1, sp->ref);
-		return -1;
-	}
-	return 0;
-}
-
-static void make_job(const struct options *o, struct dem *d,
-                     const struct spacing *sp, const struct ground *gr,
-                     double sigma1, const int win[4], struct render_job *job)
-{
-	memset(job, 0, sizeof *job);
-	job->w = d->width;
-	job->h = d->height;
-	job->dx = sp->dx;
-	job->dy = sp->dy;
-	job->zfactor = o->zfactor * sp->zunit;   /* heights in metres */
-	job->zt = o->zt;
-	job->method = shade_find(o->method);
-	job->smooth = smooth_find(o->smooth);
-	job->sigma1 = sigma1;
-	job->ground = ground_square(gr) ? NULL : gr;
-	job->read = reader;
-	job->read_data = d;
-	job->wx0 = win[0];
-	job->wy0 = win[1];
-	job->ww = win[2];
-	job->wh = win[3];
-	/* GDAL's block cache (its largest share, opt_copy_cache) and the
-	 * process itself (libraries, about 64 MiB) come out of the same
-	 * budget. */
-	job->mem_limit = o->mem_limit - opt_copy_cache(o->mem_limit) -
-	                 64.0 * 1024 * 1024;
-	if (job->mem_limit < o->mem_limit / 2) /* small limits: tiles first */
-		job->mem_limit = o->mem_limit / 2;
-	job->block_sink = block_sink;
-	job->block_flush = block_flush;
-	job->holes = d->has_nodata;
-	struct shade_params *p = &job->shade;
-	shade_light(o->azimuth, o->altitude, p->l);
-	p->a = o->exaggeration;
-	p->eps = 1e-3;
-	if (sp->kind == SPACING_SCALE || sp->kind == SPACING_NONE)
-		p->aspect_x = sp->dx[0] / sp->dy[0];   /* gdaldem's -igor aspect */
-	/* The default b from the raster's ground size, in reference pixels
-	 * (exactly W and H where the centre row's pixels are square). */
-	int rc = d->height / 2;
-	p->b = o->scales ? o->scales
-	                 : plan_default_scales(d->width * (sp->dx[rc] / sp->ref),
-	                                       d->height * (sp->dy[rc] / sp->ref),
-	                                       sigma1);
-	plan_weights(p->b, sigma1, o->power, o->contrast, p->k);
-	job->lights = o->colormap2d ? 2 : 1;
-	job->shade2 = job->shade;
-	shade_light(o->azimuth2, o->altitude, job->shade2.l);
-	job->heights = o->tint != NULL;
-	job->layers = o->layers;
-	job->principal = o->principal;
-	/* -m texture: one spacing for the whole raster (method.md 9). */
 	job->texture.alpha = o->detail;
 	job->texture.enhance = o->enhance;
 	job->texture.tone = 1;
@@ -339,40 +230,71 @@ static void texture_values(const struct options *o, const struct compose *k,
 	job->texture.tone = !(values && !k->map && !k->map2d && !k->tint);
 }
 
-/* Attention (--focus): the focus in raster pixels, and how distances are
- * measured (attention.h). */
-static void make_attention(const struct options *o, const struct dem *d,
-                           const struct spacing *sp, struct attention *a)
+/* The analytic methods and the stack (method.md 10-12) into JOB: the
+ * search's radius in reference pixels, the stretches, the layers (into
+ * LAYERS, which must outlive the job), and whether plane 0 is the
+ * quantity itself.  0 or -1. */
+static int make_stack(const struct options *o, struct dem *d,
+                      const struct spacing *sp, struct render_job *job,
+                      struct render_layer *layers)
 {
-	memset(a, 0, sizeof *a);
-	const double *gt = d->gt;
-	a->fx = (o->focus[0] - gt[0]) / gt[1];
-	a->fy = (o->focus[1] - gt[3]) / gt[5];
-	a->geographic = sp->kind == SPACING_GEOGRAPHIC;
-	memcpy(a->gt, gt, sizeof a->gt);
-	a->sphere = sp->a * (1.0 - sp->f / 3.0);
-	a->dx = sp->dx[0];
-	a->dy = sp->dy[0];
-	double side = d->width < d->height ? d->width * sp->dx[d->height / 2]
-	                                   : d->height * sp->dy[d->height / 2];
-	a->radius = o->focus_radius > 0 ? o->focus_radius : side / 4;
-}
-
-/* The composer of the job's planes (compose.h), for the maps in C. */
-static void make_compose(const struct options *o, const struct render_job *job,
-                         const struct colours *c, struct compose *k)
-{
-	memset(k, 0, sizeof *k);
-	k->map = c->map;
-	k->map2d = c->map2d;
-	k->tint = c->tint;
-	k->blend = (enum compose_blend)o->blend;
-	k->alpha = o->alpha;
-	int n = job->lights == 2 ? 2 : 1;
-	k->plane_c2 = 1;
-	k->plane_z = job->heights ? n++ : -1;
-	k->plane_extra = n;
-	k->extra = render_planes(job) - n;
+	job->ref = sp->ref;
+	job->horizon.radius = o->radius_unit > 0
+	                    ? o->radius * o->radius_unit / sp->ref : o->radius;
+	job->horizon.directions = o->directions;
+	job->horizon.noise = o->noise;
+	if (o->radius_unit > 0 && !(job->horizon.radius >= 1 &&
+	                            job->horizon.radius <= HORIZON_MAX_RADIUS)) {
+		error_set("--radius %g%s is %g pixels of %g m: out of range (1 to "
+		          "%g pixels)", o->radius, o->radius_suffix,
+		          job->horizon.radius, sp->ref, HORIZON_MAX_RADIUS);
+		return -1;
+	}
+	if (horizon_check(&job->horizon) < 0)
+		return -1;
+	/* gdaldem slope's own divisors under -s (the pixel size, then the
+	 * scale), so that -m slope is its floats; else each row's spacing. */
+	job->slope.zt = job->zt;
+	job->slope.zfactor = job->zfactor;
+	if (sp->kind == SPACING_SCALE && sp->xscale == sp->yscale) {
+		job->slope.ewres = fabs(d->gt[1]);
+		job->slope.nsres = fabs(d->gt[5]);
+		job->slope.scale = sp->xscale;
+	}
+	if (shade_analytic(job->method)) {
+		stretch_default(job->method->name, &job->stretch);
+		if (o->has_stretch &&
+		    stretch_set_range(&job->stretch, o->stretch[0], o->stretch[1]) < 0)
+			return -1;
+	}
+	for (int i = 0; i < o->nlayers; i++) {
+		const struct opt_layer *ol = &o->layer[i];
+		struct render_layer *l = &layers[i];
+		memset(l, 0, sizeof *l);
+		l->method = shade_find(ol->method);
+		l->shade = job->shade;
+		l->stretch = (struct stretch){ 0, 1, false };
+		if (shade_analytic(l->method))
+			stretch_default(l->method->name, &l->stretch);
+		if (ol->has_range &&
+		    stretch_set_range(&l->stretch, ol->lo, ol->hi) < 0)
+			return -1;
+		l->mode = (enum blend_mode)ol->mode;
+		l->opacity = ol->opacity;
+	}
+	job->layer = layers;
+	job->nlayers = o->nlayers;
+	job->layer_tones = o->layers && (o->nlayers > 0 ||
+	                                 shade_analytic(job->method));
+	bool float_out = output_is_exr(o->format) || o->type == GDT_Float32;
+	job->quantity = shade_analytic(job->method) && float_out &&
+	                o->nlayers == 0 && o->aerial == 0 && !o->colormap &&
+	                !o->colormap2d && !o->tint;
+	job->aerial = o->aerial;
+	if (o->aerial > 0 && !o->explain &&
+	    dem_range(d, &job->zmin, &job->zmax) < 0)
+		return -1;
+	return 0;
 }
 
 /* INPUT "-": standard input, read whole into GDAL's memory file system
@@ -414,10 +336,13 @@ static int slurp_stdin(void)
  * detail terms, "base", "detail00" ... (the second light's end in
  * "_az2"); zero-padded so that EXR's alphabetical order is the bands'
  * order. */
+#define MAX_NAMES (2 * (XS_MAX_SCALES + 1) + RENDER_MAX_LAYERS + 1)
+#define MAX_META 12
+
 struct names {
-	char text[2 * (XS_MAX_SCALES + 1)][24];
-	const char *names[2 * (XS_MAX_SCALES + 1)];
-	char *meta[8];
+	char text[MAX_NAMES][40];
+	const char *names[MAX_NAMES];
+	char *meta[MAX_META];
 	char **metadata;
 };
 
@@ -435,11 +360,18 @@ static void make_names(const struct options *o, const struct render_job *job,
 				         suffix);
 			n->names[k] = n->text[k];
 		}
+	/* The stack's tones: "layer00_lambert" (the bottom), "layer01_..",
+	 * after the terms in EXR's alphabetical order too. */
+	for (int i = 0; job->layer_tones && i <= job->nlayers; i++, k++) {
+		snprintf(n->text[k], sizeof n->text[k], "layer%02d_%s", i,
+		         i == 0 ? job->method->name : job->layer[i - 1].method->name);
+		n->names[k] = n->text[k];
+	}
 	/* Provenance, so that a layered file can be re-weighted knowingly:
 	 * with --layers and in every EXR. */
 	memset(n->meta, 0, sizeof n->meta);
 	n->metadata = NULL;
-	if (!job->layers && !output_is_exr(o->format))
+	if (!job->layers && !job->layer_tones && !output_is_exr(o->format))
 		return;
 	char w[64 * (XS_MAX_SCALES + 1)] = "";
 	for (int i = 0; job->method->multiscale && i <= b; i++)
@@ -470,12 +402,38 @@ static void make_names(const struct options *o, const struct render_job *job,
 			"layers=base = k_b (n_b . l), detailNN = k_i c_i for i = NN; "
 			"c = clamp(1/2 + 1/2 (base + sum of detailNN), 0, 1); "
 			"weights lists k_0 .. k_b");
+	if (render_stacked(job)) {
+		char st[1024] = "";
+		for (int i = 0; i < job->nlayers; i++) {
+			const struct render_layer *l = &job->layer[i];
+			snprintf(st + strlen(st), sizeof st - strlen(st),
+			         "%s%s %s %.9g over %.9g..%.9g%s", i ? "; " : "",
+			         l->method->name, blend_mode_name(l->mode), l->opacity,
+			         l->stretch.lo, l->stretch.hi,
+			         l->stretch.invert ? " inverted" : "");
+		}
+		if (job->nlayers)
+			n->meta[m++] = CPLStrdup(CPLSPrintf("stack=%s", st));
+		n->meta[m++] = CPLStrdup(CPLSPrintf(
+			"horizon=radius %.9g px of %.9g m, %d directions, noise removal %d",
+			job->horizon.radius, job->ref, job->horizon.directions,
+			job->horizon.noise));
+		if (shade_analytic(job->method))
+			n->meta[m++] = CPLStrdup(CPLSPrintf(
+				"stretch=%.9g..%.9g%s%s", job->stretch.lo, job->stretch.hi,
+				job->stretch.invert ? " inverted" : "",
+				job->quantity ? " (band 1 is the quantity itself)" : ""));
+		if (job->aerial > 0)
+			n->meta[m++] = CPLStrdup(CPLSPrintf(
+				"aerial=%.9g over heights %.9g..%.9g", job->aerial, job->zmin,
+				job->zmax));
+	}
 	n->metadata = n->meta;
 }
 
 static void free_names(struct names *n)
 {
-	for (int i = 0; i < 8; i++)
+	for (int i = 0; i < MAX_META; i++)
 		CPLFree(n->meta[i]);
 }
 
@@ -521,6 +479,13 @@ static int run(const struct options *o)
 		          o->output);
 		goto fail;
 	}
+	/* A web tile pyramid, its jobs or its plan (pyramid.c). */
+	if (o->tiles || o->list_blocks) {
+		if (pyramid_run(o, d, &ticks) < 0)
+			goto fail;
+		status = EXIT_OK;
+		goto done;
+	}
 	/* Written beside OUTPUT then renamed onto it: a device or a folder
 	 * there would be replaced, not written to. */
 	struct stat st;
@@ -547,23 +512,31 @@ static int run(const struct options *o)
 		            "metres (give -s to set the scale)", o->input, d->unit);
 	struct ground ground;
 	double sigma1;
-	if (make_ground(o, d, sp, &ground, &sigma1) < 0)
+	if (job_ground(o, d->width, d->height, sp, &ground, &sigma1) < 0)
 		goto fail;
-	make_job(o, d, sp, &ground, sigma1, win, &job);
-	if (texture_gains(sp, &job, &gains) < 0)
+	job_make(o, d->width, d->height, sp, &ground, sigma1, win, &job);
+	job.read = reader;
+	job.read_data = d;
+	job.holes = d->has_nodata;
+	job.block_sink = block_sink;
+	job.block_flush = block_flush;
+	texture_params(o, d, sp, &job);
+	struct render_layer layers[RENDER_MAX_LAYERS];
+	if (make_stack(o, d, sp, &job, layers) < 0 ||
+	    texture_gains(sp, &job, &gains) < 0)
 		goto fail;
 	struct attention attention;
 	if (o->has_focus) {
-		make_attention(o, d, sp, &attention);
+		job_attention(o, d->gt, d->width, d->height, sp, &attention);
 		job.attention = &attention;
 	}
 	if (colours_load(o, d, &colours) < 0)
 		goto fail;
-	make_compose(o, &job, &colours, &compose);
+	job_compose(o, &job, &colours, o->alpha, &compose);
 	texture_values(o, &compose, &job);
 	make_names(o, &job, &names);
 	int nbands = compose_bands(&compose);
-	struct output_band bands[3 + 1 + 2 * (XS_MAX_SCALES + 1)];
+	struct output_band bands[3 + 1 + MAX_NAMES];
 	compose_describe(&compose, names.names, bands);
 	/* The composed tile, and the output's band of rows, encoded (or its
 	 * encoded tile, when it is tiled and tiles are cut on its blocks). */
@@ -618,8 +591,8 @@ static int run(const struct options *o)
 	};
 	if (!(out = output_open(&spec)))
 		goto fail;
-	sink = (struct sink){ &compose, out, NULL, 0, nbands };
-	remove_temp_on_signal(output_temp_path(out), output_stage_path(out));
+	sink = (struct sink){ &compose, out, { NULL, 0 } };
+	interrupt_remove(output_temp_path(out), output_stage_path(out));
 	output_blocks(out, &job.align_w, &job.align_h);
 	/* Tiles must all carry the weight channel if any cell is nodata. */
 	double t0 = timing_now();
@@ -634,7 +607,7 @@ static int run(const struct options *o)
 	 * terrain around.  The render stops at the first tile that has one
 	 * and is made again with the reference. */
 	if (job.method->multiscale && strcmp(job.smooth->name, "exact") != 0)
-		job.steep_limit = STEEPEST_TERRAIN;
+		job.steep_limit = JOB_STEEPEST_TERRAIN;
 	if (job.method->global) {
 		struct texture_run_plan tp;
 		if (texture_run_plan(&job, 1, &tp) < 0)
@@ -662,7 +635,7 @@ static int run(const struct options *o)
 		if (!(out = output_open(&spec)))
 			goto fail;
 		sink.out = out;
-		remove_temp_on_signal(output_temp_path(out), output_stage_path(out));
+		interrupt_remove(output_temp_path(out), output_stage_path(out));
 		job.smooth = smooth_find("exact");
 		job.steep_limit = 0;
 	}
@@ -673,7 +646,7 @@ static int run(const struct options *o)
 	t0 = timing_now();
 	int rc = output_commit(o2);
 	timing_add(TIMING_WRITE, t0);
-	temp_path[0] = stage_path[0] = '\0';
+	interrupt_clear();
 	if (rc < 0)
 		goto fail;
 	status = EXIT_OK;
@@ -685,7 +658,7 @@ fail:
 done:
 	if (out)
 		output_abort(out);
-	free(sink.scratch);
+	free(sink.scratch.v);
 	free(gains);
 	free_names(&names);
 	colours_free(&colours);
@@ -726,7 +699,7 @@ int main(int argc, char **argv)
 	if (getenv("EXSHADE_TIMES"))
 		timing_start();
 	double t0 = timing_now();
-	int status = run(&o);
+	int status = o.merge ? pyramid_merge(&o) : run(&o);
 	if (timing_on)
 		msg_times(timing_now() - t0);
 	opt_free(&o);

@@ -11,6 +11,7 @@
 #include <cpl_string.h>
 #include <gdal.h>
 
+#include "blend.h"
 #include "compose.h"
 #include "exshade.h"
 #include "msg.h"
@@ -63,8 +64,62 @@ static void defaults(struct options *o)
 	o->gamma = 2.2;
 	o->blend = COMPOSE_MULTIPLY;
 	o->tune_size = 1024;
+	o->radius = 10;
+	o->radius_suffix = "";
+	o->directions = 16;
 	o->detail = 2.0 / 3.0;
 	o->enhance = 2;
+	o->tile_size = 256;
+	o->tile_format = "png";
+	o->zoom_exaggeration = 1.2311444133449163;   /* 2^0.3 */
+}
+
+/* --preset vat: RVT's "Archaeological (VAT)" for general terrain
+ * (method.md 11), every value one that an option given says otherwise
+ * keeps: the bottom -m lambert at 315, 35, Zevenbergen-Thorne's
+ * gradient; slope luminosity 0.5 over 0..50 (inverted), positive
+ * openness overlay 1 over 68..93, svf multiply 0.25 over 0.7..1, below
+ * the --layer ones; R 10, 16 directions, no noise removal (the
+ * defaults). */
+static int apply_preset(struct options *o)
+{
+	if (!o->preset)
+		return 0;
+	static const struct opt_layer vat[] = {
+		{ "slope", BLEND_LUMINOSITY, 0.5, true, 0, 50 },
+		{ "openness", BLEND_OVERLAY, 1.0, true, 68, 93 },
+		{ "svf", BLEND_MULTIPLY, 0.25, true, 0.7, 1 },
+	};
+	int n = (int)(sizeof vat / sizeof vat[0]);
+	if (o->nlayers + n > OPT_MAX_LAYERS) {
+		error_set("--preset vat: its %d layers and %d --layer make more "
+		          "than %d", n, o->nlayers, OPT_MAX_LAYERS);
+		return -1;
+	}
+	memmove(o->layer + n, o->layer, sizeof o->layer[0] * (size_t)o->nlayers);
+	memcpy(o->layer, vat, sizeof vat);
+	o->nlayers += n;
+	if (!o->has_method)
+		o->method = "lambert";
+	if (!o->has_azimuth)
+		o->azimuth = 315;
+	if (!o->has_altitude)
+		o->altitude = 35;
+	if (!o->has_alg)
+		o->zt = true;
+	return 0;
+}
+
+/* Whether the stack (-m and the layers) has a method that searches the
+ * horizon. */
+static bool stack_searches(const struct options *o)
+{
+	if (shade_horizon(shade_find(o->method)))
+		return true;
+	for (int i = 0; i < o->nlayers; i++)
+		if (shade_horizon(shade_find(o->layer[i].method)))
+			return true;
+	return false;
 }
 
 /* gdaldem's -combined, -multidirectional, -igor (or --variant) choose
@@ -180,10 +235,47 @@ static int check_combinations(const struct options *o)
 		          "needs two lights (use --colormap)");
 		return -1;
 	}
+	/* Texture shading is global (texture_run.c): no tile pass to share
+	 * with layers, nor one of its own to stack. */
+	if (texture && (o->nlayers > 0 || o->aerial > 0)) {
+		error_set("%s: not with -m texture (its global transform has no "
+		          "layers)", o->nlayers > 0 ? "--layer" : "--aerial");
+		return -1;
+	}
+	for (int i = 0; i < o->nlayers; i++)
+		if (shade_find(o->layer[i].method)->global) {
+			error_set("--layer %s: a global method is not a layer",
+			          o->layer[i].method);
+			return -1;
+		}
+	const struct shade_method *m = shade_find(o->method);
+	if (!stack_searches(o) &&
+	    (o->has_radius || o->has_directions || o->has_noise)) {
+		error_set("%s: applies only to the horizon search (-m or --layer "
+		          "svf, openness, openness-negative)",
+		          o->has_radius ? "--radius" : o->has_directions
+		                      ? "--directions" : "--noise-removal");
+		return -1;
+	}
+	if (o->has_stretch && !shade_analytic(m)) {
+		error_set("--stretch: -m %s gives a tone, not a quantity to "
+		          "stretch (svf, openness, openness-negative, slope)",
+		          o->method);
+		return -1;
+	}
+	if (o->colormap2d && (shade_analytic(m) || o->nlayers > 0 ||
+	                      o->aerial > 0)) {
+		error_set("--colormap2d: %s", shade_analytic(m)
+		          ? "-m is not lit: the 2D map needs two lights"
+		          : "the 2D map's two lights take no layers or aerial "
+		            "perspective");
+		return -1;
+	}
 	if (o->layers) {
-		if (!shade_find(o->method)->multiscale) {
+		if (!m->multiscale && !shade_analytic(m) && o->nlayers == 0) {
 			error_set("--layers: -m %s has a single term; layers need a "
-			          "multiscale method (exaggerated)", o->method);
+			          "multiscale method (exaggerated), an analytic one or "
+			          "--layer", o->method);
 			return -1;
 		}
 		if (!exr && o->type != GDT_Float32) {
@@ -191,6 +283,106 @@ static int check_combinations(const struct options *o)
 			          "or -ot Float32");
 			return -1;
 		}
+	}
+	return 0;
+}
+
+/* The options of a raster render that a web tile pyramid has no use
+ * for (its tiles are 8-bit PNG or WebP of whole zooms), by whether one
+ * was given. */
+static const char *raster_only(const struct options *o)
+{
+	if (o->has_format)
+		return "-of";
+	if (o->create_options)
+		return "-co";
+	if (o->has_type && o->type != GDT_Byte)
+		return "-ot";
+	if (o->has_srcwin)
+		return "-srcwin";
+	if (o->has_projwin)
+		return "-projwin";
+	if (o->has_outsize)
+		return "-outsize";
+	if (o->has_tr)
+		return "-tr";
+	if (o->layers)
+		return "--layers";
+	if (o->tune)
+		return "--tune";
+	if (o->has_focus)
+		return "--focus";
+	return NULL;
+}
+
+/* The pyramid's options (method.md 13), checked once all are read. */
+static int check_tiles(const struct options *o)
+{
+	bool pyramid = o->tiles || o->list_blocks;
+	const char *tile_only = o->has_zoom ? "--zoom"
+	                      : o->has_tile_size ? "--tile-size"
+	                      : o->has_tile_format ? "--tile-format"
+	                      : o->has_zoom_exaggeration ? "--zoom-exaggeration"
+	                      : o->tile_name ? "--tile-name" : NULL;
+	if (!pyramid && tile_only) {
+		error_set("%s: applies only with --tiles (or --list-blocks)",
+		          tile_only);
+		return -1;
+	}
+	if (o->has_block && !o->tiles) {
+		error_set("--block: renders one job of a pyramid; give --tiles too");
+		return -1;
+	}
+	/* A pyramid's zooms are rendered by the tile pass of the lit methods
+	 * alone: not yet the global texture transform, the horizon search or
+	 * the layers over it. */
+	const struct shade_method *m = shade_find(o->method);
+	if (pyramid && (m->global || shade_analytic(m) || o->nlayers > 0 ||
+	                o->aerial > 0)) {
+		error_set("--tiles: %s is not rendered as a tile pyramid (the "
+		          "shading methods are: exaggerated, toon, cosine, lambert, "
+		          "multidirectional, combined, igor, curvature)",
+		          m->global || shade_analytic(m) ? o->method
+		          : o->nlayers > 0 ? "--layer" : "--aerial");
+		return -1;
+	}
+	if (o->has_block && o->list_blocks) {
+		error_set("--block and --list-blocks: choose one");
+		return -1;
+	}
+	if (!pyramid)
+		return 0;
+	const char *r = raster_only(o);
+	if (r) {
+		error_set("%s: not with %s (a pyramid's tiles are 8-bit %s of "
+		          "whole zooms%s)", r, o->tiles ? "--tiles" : "--list-blocks",
+		          "PNG or WebP", strcmp(r, "--focus") == 0
+		              ? "; attention is for a single raster" : "");
+		return -1;
+	}
+	if (o->output && strcmp(o->output, "-") == 0 && !o->list_blocks) {
+		error_set("--tiles: OUTPUT is an MBTiles file (.mbtiles) or a "
+		          "folder, not standard output");
+		return -1;
+	}
+	return 0;
+}
+
+/* --merge: parts in, one MBTiles file out, nothing else. */
+static int check_merge(const struct options *o)
+{
+	if (o->tiles || o->list_blocks || o->explain || o->tune) {
+		error_set("--merge: joins parts only (not with %s)",
+		          o->tiles ? "--tiles" : o->list_blocks ? "--list-blocks"
+		          : o->explain ? "--explain" : "--tune");
+		return -1;
+	}
+	size_t n = strlen(o->merge), k = strlen(".mbtiles");
+	if (!(n > k && strcasecmp(o->merge + n - k, ".mbtiles") == 0)) {
+		error_set("--merge %s: OUT must be an MBTiles file (.mbtiles); the "
+		          "parts of an XYZ folder are joined by copying them into one "
+		          "(cp -r, rsync)", o->merge);
+		return -1;
 	}
 	return 0;
 }
@@ -207,6 +399,8 @@ static int option_values(const char *a)
 		return 4;
 	if (strcmp(a, "outsize") == 0 || strcmp(a, "tr") == 0)
 		return 2;
+	if (strcmp(a, "block") == 0)
+		return 5;
 	return 0;
 }
 
@@ -347,7 +541,27 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 		}
 	}
 	int rest = argc - optind;
-	if (rest != 2 && !(o->explain && rest == 1)) {
+	if (o->merge) {
+		if (rest < 1) {
+			msg_error("--merge %s: no PARTS; usage: exshade --merge "
+			          "OUT.mbtiles PARTS...", o->merge);
+			return OPT_EXIT_USAGE;
+		}
+		o->parts = argv + optind;
+		o->nparts = rest;
+		if (check_merge(o) < 0) {
+			msg_error("%s", error_message());
+			return OPT_EXIT_USAGE;
+		}
+		return OPT_RUN;
+	}
+	if (o->list_blocks && rest != 1) {
+		msg_error("--list-blocks: %s; usage: exshade --list-blocks "
+		          "[OPTION]... INPUT", rest < 1 ? "INPUT is required"
+		                                        : "INPUT only, no OUTPUT");
+		return OPT_EXIT_USAGE;
+	}
+	if (rest != 2 && !((o->explain || o->list_blocks) && rest == 1)) {
 		msg_error("%s; usage: exshade [OPTION]... INPUT OUTPUT "
 		          "(try 'exshade --help')",
 		          rest < 2 ? "INPUT and OUTPUT are required"
@@ -356,9 +570,10 @@ enum opt_result opt_parse(int argc, char **argv, struct options *o)
 	}
 	o->input = argv[optind];
 	o->output = rest == 2 ? argv[optind + 1] : NULL;
-	if (!o->has_format && !o->tune && o->output)
+	if (!o->has_format && !o->tune && !o->tiles && o->output)
 		o->format = format_for(o->output);
-	if (resolve_variant(o) < 0 || check_combinations(o) < 0) {
+	if (resolve_variant(o) < 0 || apply_preset(o) < 0 ||
+	    check_combinations(o) < 0 || check_tiles(o) < 0) {
 		msg_error("%s", error_message());
 		return OPT_EXIT_USAGE;
 	}

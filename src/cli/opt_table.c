@@ -8,11 +8,14 @@
 #include <cpl_string.h>
 #include <gdal.h>
 
+#include "blend.h"
 #include "compose.h"
 #include "exshade.h"
+#include "horizon.h"
 #include "opt_table.h"
 #include "shade.h"
 #include "smooth.h"
+#include "webmerc.h"
 
 /* The gain and the contrast multiply float terms: beyond this, a term
  * of 0 would become inf * 0. */
@@ -89,10 +92,10 @@ static int take_version(const struct opt_entry *e, const char *label,
 static int take_method(const struct opt_entry *e, const char *label,
                        const char *arg, struct options *o)
 {
+	char names[256];
 	if (!shade_find(arg)) {
-		error_set("-m: unknown method '%s' (exaggerated, toon, cosine, "
-		          "lambert, multidirectional, combined, igor, curvature, "
-		          "texture)", arg);
+		error_set("-m: unknown method '%s' (%s)", arg,
+		          shade_names(names, sizeof names));
 		return -1;
 	}
 	o->method = arg;
@@ -130,6 +133,7 @@ static int take_ratio(const struct opt_entry *e, const char *label,
 static int take_alg(const struct opt_entry *e, const char *label,
                     const char *arg, struct options *o)
 {
+	o->has_alg = true;
 	if (strcasecmp(arg, "Horn") == 0)
 		o->zt = false;
 	else if (strcasecmp(arg, "ZevenbergenThorne") == 0)
@@ -190,40 +194,158 @@ static int take_smooth(const struct opt_entry *e, const char *label,
 	return 0;
 }
 
-/* --sigma: a bare number (pixels of the reference spacing), or a ground
- * width with its unit: m, km, ft (method.md 3b). */
-static int take_sigma(const struct opt_entry *e, const char *label,
-                      const char *arg, struct options *o)
+/* A bare number (pixels of the reference spacing, at most PIXELS), or a
+ * ground width with its unit: m, km, ft (method.md 3b), for OPTION:
+ * *VALUE, *UNIT (metres per unit, 0 for pixels) and *SUFFIX. */
+static int ground_width(const char *option, const char *arg, double pixels,
+                        double *value, double *unit, const char **suffix)
 {
 	static const struct { const char *suffix; double metres; } units[] = {
 		{ "km", 1000.0 }, { "ft", 0.3048 }, { "m", 1.0 },
 	};
 	size_t n = strlen(arg);
-	o->sigma_unit = 0;
-	o->sigma_suffix = "";
+	*unit = 0;
+	*suffix = "";
 	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
 		size_t k = strlen(units[i].suffix);
 		if (n > k && strcmp(arg + n - k, units[i].suffix) == 0) {
 			char num[64];
 			if (n - k >= sizeof num) {
-				error_set("--sigma: '%s' is not a number", arg);
+				error_set("%s: '%s' is not a number", option, arg);
 				return -1;
 			}
 			memcpy(num, arg, n - k);
 			num[n - k] = '\0';
-			o->sigma_unit = units[i].metres;
-			o->sigma_suffix = units[i].suffix;
-			if (opt_number("--sigma", num, -1e12, 1e12, &o->sigma) < 0) {
-				error_set("--sigma: '%s' is not a number of pixels, or of "
-				          "m, km or ft", arg);
+			*unit = units[i].metres;
+			*suffix = units[i].suffix;
+			if (opt_number(option, num, -1e12, 1e12, value) < 0) {
+				error_set("%s: '%s' is not a number of pixels, or of "
+				          "m, km or ft", option, arg);
 				return -1;
 			}
-			return opt_positive("--sigma", num, 1e12, &o->sigma);
+			return opt_positive(option, num, 1e12, value);
 		}
 	}
-	return opt_positive("--sigma", arg, 1e6, &o->sigma);
+	return opt_positive(option, arg, pixels, value);
 }
 
+/* --sigma: a bare number (pixels of the reference spacing), or a ground
+ * width with its unit: m, km, ft (method.md 3b). */
+static int take_sigma(const struct opt_entry *e, const char *label,
+                      const char *arg, struct options *o)
+{
+	return ground_width("--sigma", arg, 1e6, &o->sigma, &o->sigma_unit,
+	                    &o->sigma_suffix);
+}
+
+/* --radius: the same, the horizon search's (method.md 10). */
+static int take_radius(const struct opt_entry *e, const char *label,
+                       const char *arg, struct options *o)
+{
+	if (ground_width("--radius", arg, HORIZON_MAX_RADIUS, &o->radius,
+	                 &o->radius_unit, &o->radius_suffix) < 0)
+		return -1;
+	if (o->radius_unit == 0 && o->radius < 1) {
+		error_set("--radius: %s is out of range (1 to %g pixels)", arg,
+		          HORIZON_MAX_RADIUS);
+		return -1;
+	}
+	return 0;
+}
+
+/* --stretch LO,HI. */
+static int take_stretch(const struct opt_entry *e, const char *label,
+                        const char *arg, struct options *o)
+{
+	if (opt_numbers("--stretch", arg, 2, o->stretch) < 0)
+		return -1;
+	if (o->stretch[0] == o->stretch[1]) {
+		error_set("--stretch: %g,%g is no range (LO and HI must differ)",
+		          o->stretch[0], o->stretch[1]);
+		return -1;
+	}
+	return 0;
+}
+
+/* --layer METHOD:MODE:OPACITY[:LO:HI] (method.md 11). */
+static int take_layer(const struct opt_entry *e, const char *label,
+                      const char *arg, struct options *o)
+{
+	char buf[256], *part[6];
+	int n = 0;
+	if (o->nlayers >= OPT_MAX_LAYERS) {
+		error_set("--layer: at most %d layers", OPT_MAX_LAYERS);
+		return -1;
+	}
+	if (strlen(arg) >= sizeof buf) {
+		error_set("--layer: '%.40s...' is too long", arg);
+		return -1;
+	}
+	strcpy(buf, arg);
+	for (char *t = buf; t && n < 6; n++) {
+		part[n] = t;
+		t = strchr(t, ':');
+		if (t)
+			*t++ = '\0';
+	}
+	if (n != 3 && n != 5) {
+		error_set("--layer: '%s' is not METHOD:MODE:OPACITY or "
+		          "METHOD:MODE:OPACITY:LO:HI", arg);
+		return -1;
+	}
+	struct opt_layer *l = &o->layer[o->nlayers];
+	const struct shade_method *m = shade_find(part[0]);
+	char names[256];
+	if (!m) {
+		error_set("--layer: unknown method '%s' (%s)", part[0],
+		          shade_names(names, sizeof names));
+		return -1;
+	}
+	if (m->multiscale) {
+		error_set("--layer: -m %s is multiscale and can only be the bottom "
+		          "of the stack: give it as -m and the others as --layer",
+		          m->name);
+		return -1;
+	}
+	enum blend_mode mode;
+	if (blend_mode_parse(part[1], &mode) < 0) {
+		error_set("--layer: '%s' is not a blend mode (normal, multiply, "
+		          "screen, overlay, soft, luminosity)", part[1]);
+		return -1;
+	}
+	double v[2];
+	if (opt_number("--layer opacity", part[2], 0, 1, &l->opacity) < 0)
+		return -1;
+	l->has_range = n == 5;
+	if (n == 5) {
+		if (opt_number("--layer LO", part[3], -OPT_BIG, OPT_BIG, &v[0]) < 0 ||
+		    opt_number("--layer HI", part[4], -OPT_BIG, OPT_BIG, &v[1]) < 0)
+			return -1;
+		if (v[0] == v[1]) {
+			error_set("--layer: %g:%g is no range (LO and HI must differ)",
+			          v[0], v[1]);
+			return -1;
+		}
+		l->lo = v[0];
+		l->hi = v[1];
+	}
+	l->method = m->name;
+	l->mode = (int)mode;
+	o->nlayers++;
+	return 0;
+}
+
+/* --preset NAME: vat (RVT's VAT for general terrain, method.md 11). */
+static int take_preset(const struct opt_entry *e, const char *label,
+                       const char *arg, struct options *o)
+{
+	if (strcmp(arg, "vat") != 0) {
+		error_set("--preset: '%s' is not a preset (vat)", arg);
+		return -1;
+	}
+	o->preset = "vat";
+	return 0;
+}
 
 static int take_co(const struct opt_entry *e, const char *label,
                    const char *arg, struct options *o)
@@ -351,11 +473,88 @@ static int take_focus(const struct opt_entry *e, const char *label,
 	return 0;
 }
 
+/* --zoom MIN-MAX, or Z alone (MIN = MAX = Z), zooms 0 to 30. */
+static int take_zoom(const struct opt_entry *e, const char *label,
+                     const char *arg, struct options *o)
+{
+	const char *dash = strchr(arg, '-');
+	char a[32];
+	if (dash == arg || (dash && (size_t)(dash - arg) >= sizeof a)) {
+		error_set("--zoom: '%s' is not MIN-MAX (two zooms, 0 to %d)", arg,
+		          WEBMERC_MAX_ZOOM);
+		return -1;
+	}
+	snprintf(a, sizeof a, "%.*s", dash ? (int)(dash - arg) : (int)strlen(arg),
+	         arg);
+	if (opt_integer("--zoom", a, 0, WEBMERC_MAX_ZOOM, &o->zoom[0]) < 0 ||
+	    opt_integer("--zoom", dash ? dash + 1 : a, 0, WEBMERC_MAX_ZOOM,
+	                &o->zoom[1]) < 0)
+		return -1;
+	if (o->zoom[0] > o->zoom[1]) {
+		error_set("--zoom %s: MIN %d is above MAX %d", arg, o->zoom[0],
+		          o->zoom[1]);
+		return -1;
+	}
+	return 0;
+}
+
+static int take_tile_size(const struct opt_entry *e, const char *label,
+                          const char *arg, struct options *o)
+{
+	if (strcmp(arg, "256") == 0)
+		o->tile_size = 256;
+	else if (strcmp(arg, "512") == 0)
+		o->tile_size = 512;
+	else {
+		error_set("--tile-size: '%s' is not 256 or 512", arg);
+		return -1;
+	}
+	return 0;
+}
+
+static int take_tile_format(const struct opt_entry *e, const char *label,
+                            const char *arg, struct options *o)
+{
+	if (strcmp(arg, "png") != 0 && strcmp(arg, "webp") != 0) {
+		error_set("--tile-format: '%s' is not png or webp", arg);
+		return -1;
+	}
+	o->tile_format = arg;
+	return 0;
+}
+
+/* --block Z X0 Y0 X1 Y1 (joined "Z,X0,Y0,X1,Y1" by the parser): a zoom
+ * and an inclusive range of its tiles. */
+static int take_block(const struct opt_entry *e, const char *label,
+                      const char *arg, struct options *o)
+{
+	double v[5];
+	if (opt_numbers("--block", arg, 5, v) < 0)
+		return -1;
+	for (int i = 0; i < 5; i++) {
+		double top = i == 0 ? WEBMERC_MAX_ZOOM : ldexp(1.0, WEBMERC_MAX_ZOOM) - 1;
+		if (v[i] != floor(v[i]) || v[i] < 0 || v[i] > top) {
+			error_set("--block: %g is not a %s (0 to %.0f)", v[i],
+			          i == 0 ? "zoom" : "tile index", top);
+			return -1;
+		}
+		o->block[i] = (long long)v[i];
+	}
+	if (o->block[1] > o->block[3] || o->block[2] > o->block[4]) {
+		error_set("--block: tiles %lld-%lld x %lld-%lld: X0 Y0 is not the "
+		          "top-left of X1 Y1", o->block[1], o->block[3], o->block[2],
+		          o->block[4]);
+		return -1;
+	}
+	return 0;
+}
+
 /* One table: getopt's names, the help text and the man page's order. */
 const struct opt_entry opt_table[] = {
 	{ "Shading", "-m, --method", "NAME",
 	  "exaggerated (default), toon, cosine, lambert, multidirectional, "
-	  "combined, igor, curvature or texture",
+	  "combined, igor, curvature, svf, openness, openness-negative, slope "
+	  "or texture",
 	  { "method" }, 'm',
 	  .take = take_method },
 	{ NULL, "-alg, --gradient-alg", "NAME",
@@ -365,11 +564,13 @@ const struct opt_entry opt_table[] = {
 	{ NULL, "-az, --azimuth", "DEG",
 	  "light azimuth, clockwise from north (default 315)",
 	  { "az", "azimuth" }, 0,
-	  .take = take_number, .at = OPT_AT(azimuth), .lo = -OPT_BIG, .hi = OPT_BIG },
+	  .take = take_number, .at = OPT_AT(azimuth), .lo = -OPT_BIG, .hi = OPT_BIG,
+	  .has = OPT_HAS(has_azimuth) },
 	{ NULL, "-alt, --altitude", "DEG",
 	  "light altitude above the horizon, 0..90 (default 45)",
 	  { "alt", "altitude" }, 0,
-	  .take = take_number, .at = OPT_AT(altitude), .lo = 0, .hi = 90 },
+	  .take = take_number, .at = OPT_AT(altitude), .lo = 0, .hi = 90,
+	  .has = OPT_HAS(has_altitude) },
 	{ NULL, "-a, --exaggeration", "A",
 	  "soft-toon gain a, 0..1e9 (default 30; 3 for -m curvature)",
 	  { "exaggeration" }, 'a',
@@ -410,7 +611,40 @@ const struct opt_entry opt_table[] = {
 	  "quarter of the smaller side)", { "focus-radius" }, 0,
 	  .take = take_positive, .at = OPT_AT(focus_radius),
 	  .hi = OPT_BIG },
-	{ NULL, "--detail", "ALPHA",
+	{ "Sky-view factor, openness, slope, layers", "--radius", "R",
+	  "the horizon search's radius: pixels of the finer direction of the "
+	  "centre row, or a ground distance (300m, 1.5km, 1000ft) (default 10)",
+	  { "radius" }, 0,
+	  .take = take_radius, .has = OPT_HAS(has_radius) },
+	{ NULL, "--directions", "N",
+	  "directions of the horizon search, 1..360 (default 16)",
+	  { "directions" }, 0,
+	  .take = take_integer, .at = OPT_AT(directions), .lo = 1,
+	  .hi = HORIZON_MAX_DIRECTIONS, .has = OPT_HAS(has_directions) },
+	{ NULL, "--noise-removal", "L",
+	  "ignore the nearest 0, 10, 20 or 40 % of the radius: level 0..3 "
+	  "(default 0)", { "noise-removal" }, 0,
+	  .take = take_integer, .at = OPT_AT(noise), .lo = 0, .hi = 3,
+	  .has = OPT_HAS(has_noise) },
+	{ NULL, "--stretch", "LO,HI",
+	  "the values of -m's quantity that map to black and white (default "
+	  "RVT's: svf 0.6375,1; openness 60,95; slope 0,50)", { "stretch" }, 0,
+	  .take = take_stretch, .has = OPT_HAS(has_stretch) },
+	{ NULL, "--layer", "SPEC",
+	  "METHOD:MODE:OPACITY[:LO:HI]: METHOD's tone (stretched LO..HI) "
+	  "blended over the render by MODE (normal, multiply, screen, overlay, "
+	  "soft, luminosity) at OPACITY 0..1; repeatable, bottom to top",
+	  { "layer" }, 0,
+	  .take = take_layer },
+	{ NULL, "--preset", "NAME",
+	  "a stack of layers by name: vat (RVT's VAT for general terrain: "
+	  "hillshade, slope, openness, svf)", { "preset" }, 0,
+	  .take = take_preset },
+	{ NULL, "--aerial", "S",
+	  "aerial perspective: contrast fades toward lower ground, 0..1 "
+	  "(default 0: off)", { "aerial" }, 0,
+	  .take = take_number, .at = OPT_AT(aerial), .lo = 0, .hi = 1 },
+	{ "Texture shading", "--detail", "ALPHA",
 	  "-m texture: the order of the fractional Laplacian, 0..2, or a "
 	  "fraction (default 2/3); higher shows finer detail", { "detail" }, 0,
 	  .take = take_ratio, .at = OPT_AT(detail), .lo = 0, .hi = 2,
@@ -450,7 +684,8 @@ const struct opt_entry opt_table[] = {
 	  "add an alpha band: 0 on nodata, opaque elsewhere", { "alpha" }, 0,
 	  .take = take_flag, .at = OPT_AT(alpha) },
 	{ NULL, "--layers", NULL,
-	  "add one band per term of eq. 5 (EXR or -ot Float32)",
+	  "add one band per term of eq. 5 and per layer's tone (EXR or -ot "
+	  "Float32)",
 	  { "layers" }, 0,
 	  .take = take_flag, .at = OPT_AT(layers) },
 	{ "Geometry", "-z, --zfactor", "F",
@@ -510,6 +745,43 @@ const struct opt_entry opt_table[] = {
 	{ NULL, "-tr", "XRES YRES",
 	  "output pixel size in CRS units, at least the input's", { "tr" }, 0,
 	  .take = take_tr },
+	{ "Web tiles", "--tiles", NULL,
+	  "write OUTPUT as a web map tile pyramid (Web Mercator), every zoom "
+	  "rendered from the DEM: an MBTiles file (.mbtiles) or an XYZ folder",
+	  { "tiles" }, 0,
+	  .take = take_flag, .at = OPT_AT(tiles) },
+	{ NULL, "--zoom", "MIN-MAX",
+	  "the pyramid's zooms, 0..30 (default: the DEM's native zoom down to "
+	  "the one where it fits in a tile)", { "zoom" }, 0,
+	  .take = take_zoom, .has = OPT_HAS(has_zoom) },
+	{ NULL, "--tile-size", "N", "tile side in pixels, 256 or 512 (default 256)",
+	  { "tile-size" }, 0,
+	  .take = take_tile_size, .has = OPT_HAS(has_tile_size) },
+	{ NULL, "--tile-format", "NAME",
+	  "the tiles' image format: png (default) or webp (lossless)",
+	  { "tile-format" }, 0,
+	  .take = take_tile_format, .has = OPT_HAS(has_tile_format) },
+	{ NULL, "--zoom-exaggeration", "E",
+	  "the z factor times E per zoom below the native one, > 0 (default "
+	  "2^0.3, MapLibre's hillshade gain)", { "zoom-exaggeration" }, 0,
+	  .take = take_positive, .at = OPT_AT(zoom_exaggeration), .hi = 1000,
+	  .has = OPT_HAS(has_zoom_exaggeration) },
+	{ NULL, "--tile-name", "NAME",
+	  "the pyramid's name in its metadata (default: INPUT's file name)",
+	  { "tile-name" }, 0,
+	  .take = take_string, .at = OPT_AT(tile_name) },
+	{ NULL, "--list-blocks", NULL,
+	  "print the pyramid's jobs to stdout, one a line: Z X0 Y0 X1 Y1",
+	  { "list-blocks" }, 0,
+	  .take = take_flag, .at = OPT_AT(list_blocks) },
+	{ NULL, "--block", "Z X0 Y0 X1 Y1",
+	  "with --tiles, render only these tiles of zoom Z (a job of "
+	  "--list-blocks)", { "block" }, 0,
+	  .take = take_block, .has = OPT_HAS(has_block) },
+	{ NULL, "--merge", "OUT PARTS...",
+	  "join the MBTiles files PARTS of --block runs into OUT (.mbtiles)",
+	  { "merge" }, 0,
+	  .take = take_string, .at = OPT_AT(merge) },
 	{ "Resources", "--mem-limit", "SIZE",
 	  "working memory for tiles, e.g. 512M, 2G (default 512M)",
 	  { "mem-limit" }, 0,
@@ -545,8 +817,12 @@ const size_t opt_table_size = sizeof opt_table / sizeof opt_table[0];
 void opt_print_help(void)
 {
 	printf("Usage: exshade [OPTION]... INPUT OUTPUT\n"
+	       "  or:  exshade --tiles [OPTION]... INPUT OUTPUT\n"
+	       "  or:  exshade --list-blocks [OPTION]... INPUT\n"
+	       "  or:  exshade --merge OUT.mbtiles PARTS...\n"
 	       "Shade the elevation raster INPUT (any format GDAL reads) into\n"
-	       "the georeferenced relief image OUTPUT.\n");
+	       "the georeferenced relief image OUTPUT, or into the tiles of a\n"
+	       "web map.\n");
 	for (size_t i = 0; i < opt_table_size; i++) {
 		const struct opt_entry *e = &opt_table[i];
 		char left[64];

@@ -85,7 +85,9 @@ int tune_check(const struct options *o)
 		          "--colormap2d %s", o->colormap2d);
 		return -1;
 	}
-	const char *no = o->tint ? "--tint" : o->alpha ? "-alpha"
+	const char *no = o->preset ? "--preset" : o->nlayers > 0 ? "--layer"
+	               : o->aerial > 0 ? "--aerial" : o->tint ? "--tint"
+	               : o->alpha ? "-alpha"
 	               : o->layers ? "--layers" : o->has_focus ? "--focus"
 	               : o->principal > 0 ? "--principal"
 	               : o->has_outsize ? "-outsize" : o->has_tr ? "-tr"
@@ -672,6 +674,8 @@ static void put_meta(struct page *pg, const struct options *o,
 	put_json_string(pg, crs);
 	const char *spacing = sp->kind == SPACING_GEOGRAPHIC
 	                    ? "geographic: geodesic spacing per row"
+	                    : sp->kind == SPACING_MERCATOR
+	                    ? "Mercator: geodesic spacing per row"
 	                    : sp->kind == SPACING_PROJECTED ? "projected"
 	                    : sp->kind == SPACING_SCALE ? "-s scale"
 	                    : "none: pixel units as height units";
